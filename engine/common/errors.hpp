@@ -1,0 +1,73 @@
+#pragma once
+// Typed exceptions of the engine. The engine never aborts the process or prints and goes on:
+// every failure is one of these, with a message that names the offending parameter or event.
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace engine {
+
+// Base of every engine error.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A parameter or an input (mesh file, boundary tag, ...) is invalid. The message has the form
+// "<parameter> = <value>: <what is wrong>".
+class InvalidInput : public Error {
+ public:
+  InvalidInput(const std::string& parameter, const std::string& value, const std::string& reason)
+      : Error(parameter + " = " + value + ": " + reason), parameter_(parameter) {}
+  const std::string& parameter() const { return parameter_; }
+
+ private:
+  std::string parameter_;
+};
+
+// A mesh file cannot be read or a mesh is not valid (names the file/line or the entity).
+class MeshError : public Error {
+ public:
+  using Error::Error;
+};
+
+// The sparse direct solver failed (singular matrix, out of memory).
+class LinearSolverError : public Error {
+ public:
+  using Error::Error;
+};
+
+// A time step produced NaN/Inf or a blow-up: names the time, the step and what exploded.
+class Divergence : public Error {
+ public:
+  Divergence(double time, long step, const std::string& what)
+      : Error(describe(time, step, what)), time_(time), step_(step) {}
+  double time() const { return time_; }
+  long step() const { return step_; }
+
+ private:
+  static std::string describe(double time, long step, const std::string& what) {
+    std::ostringstream os;
+    os.precision(6);
+    os << "divergence at t = " << time << " (step " << step << "): " << what;
+    return os.str();
+  }
+  double time_;
+  long step_;
+};
+
+// Formats a double for error messages with enough digits to be recognised.
+inline std::string to_text(double value) {
+  std::ostringstream os;
+  os.precision(10);
+  os << value;
+  return os.str();
+}
+
+// Throws InvalidInput unless `condition` holds.
+inline void require(bool condition, const std::string& parameter, double value,
+                    const std::string& reason) {
+  if (!condition) throw InvalidInput(parameter, to_text(value), reason);
+}
+
+}  // namespace engine

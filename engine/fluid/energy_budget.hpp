@@ -1,0 +1,60 @@
+#pragma once
+// Energy bookkeeping of one fluid step (SPEC §3), per unit depth [erg/(s cm)], each term
+// evaluated from the very matrices the scheme solved, tested with v = u^{n+1}, q = p^{n+1}.
+#include <string>
+#include <vector>
+
+namespace engine {
+
+// What crosses one tagged boundary during the step. Signs: flow_rate and kinetic_flux are
+// outward; traction_power and reaction_power are work done ON the fluid.
+struct BoundaryFlux {
+  std::string tag;
+  double flow_rate = 0.0;        // int u^{n+1} . n                       [cm^2/s]
+  double traction_power = 0.0;   // int h . u^{n+1}, h the imposed traction
+  double reaction_power = 0.0;   // sum over Dirichlet dofs of u_i r_i (work of the reaction forces)
+  double kinetic_flux = 0.0;     // rho/2 int (u^n . n) |u^{n+1}|^2     (what the Temam form carries out)
+  double backflow_dissipation = 0.0;  // -rho/2 int min(u^n . n, 0) |u^{n+1}|^2 >= 0
+
+  // Net mechanical power put into the fluid through this boundary.
+  double power_in() const { return traction_power + reaction_power - kinetic_flux; }
+};
+
+struct EnergyBudget {
+  double kinetic_energy = 0.0;          // E_k^{n+1} = rho/2 |u|^2 integrated (consistent mass)
+  double kinetic_energy_rate = 0.0;     // (E_k^{n+1} - E_k^n)/dt
+  double viscous_dissipation = 0.0;     // P_visc
+  double pressure_stabilisation = 0.0;  // S(p, p) >= 0
+  double supg_work = 0.0;               // supg(w; u, p, u) (sign-indefinite)
+  double time_dissipation = 0.0;        // D_time = rho/(2 dt) |u^{n+1} - u^n|^2 >= 0
+  double constraint_power = 0.0;        // P_valve: power given by the fluid to an embedded surface
+  std::vector<BoundaryFlux> boundaries;
+
+  double backflow_dissipation() const {
+    double sum = 0.0;
+    for (const auto& b : boundaries) sum += b.backflow_dissipation;
+    return sum;
+  }
+  double boundary_power_in() const {
+    double sum = 0.0;
+    for (const auto& b : boundaries) sum += b.power_in();
+    return sum;
+  }
+  double stabilisation_dissipation() const { return pressure_stabilisation + supg_work; }
+  // D_time + D_stab + D_backflow: what the discretisation dissipates beyond P_visc.
+  double numerical_dissipation() const {
+    return time_dissipation + stabilisation_dissipation() + backflow_dissipation();
+  }
+  // P_num: what the named terms leave unexplained; zero to solver precision.
+  double residual() const {
+    return boundary_power_in() - kinetic_energy_rate - viscous_dissipation - constraint_power -
+           numerical_dissipation();
+  }
+  const BoundaryFlux* boundary(const std::string& tag) const {
+    for (const auto& b : boundaries)
+      if (b.tag == tag) return &b;
+    return nullptr;
+  }
+};
+
+}  // namespace engine

@@ -1,0 +1,31 @@
+#include "engine/fluid/fluid_params.hpp"
+
+#include <set>
+
+#include "engine/common/errors.hpp"
+
+namespace engine {
+
+void validate(const FluidParams& params, const std::vector<BoundarySpec>& boundaries, const Mesh& mesh) {
+  require(params.rho > 0.0, "fluid.rho", params.rho, "density must be positive");
+  require(params.eta > 0.0, "fluid.eta", params.eta, "viscosity must be positive");
+  require(params.pressure_stabilisation >= 0.0, "fluid.pressure_stabilisation", params.pressure_stabilisation,
+          "must be non-negative");
+  require(params.blowup_velocity > 0.0, "fluid.blowup_velocity", params.blowup_velocity, "must be positive");
+
+  std::set<std::string> seen;
+  for (const auto& b : boundaries) {
+    if (!mesh.has_tag(b.tag)) {
+      std::string tags;
+      for (const auto& name : mesh.tag_names) tags += (tags.empty() ? "" : ", ") + name;
+      throw InvalidInput("boundary condition tag", b.tag, "no such boundary in the mesh (tags: " + tags + ")");
+    }
+    if (!seen.insert(b.tag).second) throw InvalidInput("boundary condition tag", b.tag, "given twice");
+    if (const auto* v = std::get_if<VelocityBoundary>(&b.condition); v && !v->velocity)
+      throw InvalidInput("boundary '" + b.tag + "' velocity", "empty", "a velocity boundary needs g(x, t)");
+  }
+  for (const auto& name : mesh.tag_names)
+    if (!seen.count(name)) throw InvalidInput("boundary conditions", name, "mesh boundary has no condition");
+}
+
+}  // namespace engine

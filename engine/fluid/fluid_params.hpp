@@ -1,0 +1,68 @@
+#pragma once
+// Parameters of the P1/P1 stabilised Navier–Stokes solver (SPEC §1–§2), CGS units.
+#include <functional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "engine/mesh/mesh.hpp"
+
+namespace engine {
+
+enum class ViscousForm {
+  symmetric,  // 2 eta D(u):D(v): the paper's form; natural condition sets the full traction sigma n
+  gradient,   // eta grad u : grad v: "do-nothing" form; natural condition eta du/dn - p n
+};
+
+struct FluidParams {
+  double rho = 1.0;    // density [g/cm^3]
+  double eta = 0.03;   // dynamic viscosity [P = g/(cm s)]
+  ViscousForm viscous_form = ViscousForm::symmetric;
+  bool convection = true;  // Navier–Stokes (skew-symmetric Temam form) or Stokes
+  bool supg = true;        // streamline-upwind Petrov–Galerkin stabilisation of convection
+  // Brezzi–Pitkäranta pressure stabilisation S(p, q) = alpha sum_K h_K^2/eta (grad p, grad q)_K.
+  double pressure_stabilisation = 0.01;
+  // A step whose max |u| exceeds this is a blow-up [cm/s] (1e4 cm/s = 100 m/s: not blood flow).
+  double blowup_velocity = 1.0e4;
+};
+
+using Vector2 = Eigen::Vector2d;
+using TimeFunction = std::function<double(double t)>;
+using VectorField = std::function<Vector2(const Point& x, double t)>;
+
+// sigma n = -p(t) n (pressure) plus an optional traction vector h(x, t) on the boundary tag.
+struct TractionBoundary {
+  TimeFunction pressure;      // may be empty (zero)
+  VectorField traction;       // may be empty (zero)
+  // Impose u . tangent = 0 (the normal traction stays natural): stabilises the paper's inlet
+  // (SPEC §2 (3)). The tag's edges must then be axis-aligned.
+  bool zero_tangential_velocity = false;
+  // Add -rho/2 int min(u^n . n, 0) u^{n+1} . v: removes the kinetic energy that inflowing fluid
+  // would bring in through the Temam form (SPEC §2 (2)); needed where flow reverses.
+  bool backflow_stabilisation = false;
+};
+
+// u = g(x, t) (Dirichlet).
+struct VelocityBoundary {
+  VectorField velocity;
+};
+
+// u = 0.
+struct NoSlipBoundary {};
+
+// u . n = 0, zero tangential stress (the symmetry axis). The tag's edges must be axis-aligned.
+struct SymmetryBoundary {};
+
+using BoundaryCondition = std::variant<TractionBoundary, VelocityBoundary, NoSlipBoundary, SymmetryBoundary>;
+
+struct BoundarySpec {
+  std::string tag;
+  BoundaryCondition condition;
+};
+
+// Checks rho, eta > 0, alpha >= 0, blow-up limit > 0; that every boundary tag of the mesh has
+// exactly one condition and every condition names a tag of the mesh; axis-aligned constraints.
+// Throws InvalidInput naming the parameter and value.
+void validate(const FluidParams& params, const std::vector<BoundarySpec>& boundaries, const Mesh& mesh);
+
+}  // namespace engine

@@ -1,0 +1,352 @@
+#include "engine/fluid/fluid_solver.hpp"
+
+#include <Eigen/UmfPackSupport>
+#include <chrono>
+#include <cmath>
+
+#include "engine/common/errors.hpp"
+#include "engine/fluid/boundary_quadrature.hpp"
+
+namespace engine {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Which velocity component is normal to a straight, axis-aligned boundary (0: x, 1: y).
+int normal_component(const Mesh& mesh, int tag, const std::string& name) {
+  int component = -1;
+  for (const auto& e : mesh.boundary_edges) {
+    if (e.tag != tag) continue;
+    const Vector2 d = mesh.vertices[e.v[1]] - mesh.vertices[e.v[0]];
+    const int c = std::abs(d.x()) <= 1e-12 * d.norm() ? 0 : (std::abs(d.y()) <= 1e-12 * d.norm() ? 1 : -2);
+    if (c == -2 || (component >= 0 && c != component))
+      throw InvalidInput("boundary '" + name + "'", "not axis-aligned",
+                         "a symmetry or zero-tangential-velocity condition needs a straight boundary parallel to x or y");
+    component = c;
+  }
+  return component;
+}
+
+}  // namespace
+
+struct FluidSolver::Factorisation {
+  Eigen::UmfPackLU<SparseMatrix> lu;
+  bool analysed = false;
+};
+
+FluidSolver::FluidSolver(const Mesh& mesh, const FluidParams& params, std::vector<BoundarySpec> boundaries)
+    : mesh_(mesh), params_(params), boundaries_(std::move(boundaries)), pattern_(mesh),
+      factorisation_(std::make_unique<Factorisation>()) {
+  validate(params_, boundaries_, mesh_);
+  boundary_of_tag_.assign(mesh_.tag_names.size(), -1);
+  for (int k = 0; k < static_cast<int>(boundaries_.size()); ++k) boundary_of_tag_[mesh_.tag(boundaries_[k].tag)] = k;
+  matrix_ = pattern_.make_matrix();
+  state_ = Eigen::VectorXd::Zero(pattern_.size());
+  rhs_ = Eigen::VectorXd::Zero(pattern_.size());
+  build_dirichlet_dofs();
+}
+
+FluidSolver::~FluidSolver() = default;
+
+void FluidSolver::build_dirichlet_dofs() {
+  // Priority where conditions meet at a corner: no-slip > prescribed velocity > one component.
+  const int n = pattern_.size();
+  std::vector<int> priority(n, 0), source(n, -1);
+  auto constrain = [&](int dof, int level, int boundary) {
+    if (level > priority[dof]) {
+      priority[dof] = level;
+      source[dof] = boundary;
+    }
+  };
+  for (int k = 0; k < static_cast<int>(boundaries_.size()); ++k) {
+    const auto& spec = boundaries_[k];
+    const int tag = mesh_.tag(spec.tag);
+    const auto vertices = mesh_.boundary_vertices(tag);
+    int level = 0, component = -1;  // component -1: both
+    if (std::holds_alternative<NoSlipBoundary>(spec.condition)) {
+      level = 3;
+    } else if (std::holds_alternative<VelocityBoundary>(spec.condition)) {
+      level = 2;
+    } else if (std::holds_alternative<SymmetryBoundary>(spec.condition)) {
+      level = 1;
+      component = normal_component(mesh_, tag, spec.tag);
+    } else if (std::get<TractionBoundary>(spec.condition).zero_tangential_velocity) {
+      level = 1;
+      component = 1 - normal_component(mesh_, tag, spec.tag);
+    }
+    if (level == 0) continue;
+    for (int v : vertices)
+      for (int c = 0; c < 2; ++c)
+        if (component < 0 || component == c) constrain(dof::index(v, c), level, k);
+  }
+  is_dirichlet_.assign(n, 0);
+  dirichlet_slot_.assign(n, -1);
+  dirichlet_.clear();
+  for (int i = 0; i < n; ++i)
+    if (source[i] >= 0) {
+      is_dirichlet_[i] = 1;
+      dirichlet_slot_[i] = static_cast<int>(dirichlet_.size());
+      dirichlet_.push_back({i, source[i]});
+    }
+  dirichlet_rhs_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(dirichlet_.size()));
+}
+
+double FluidSolver::dirichlet_value(const DirichletDof& d, double t) const {
+  const auto* velocity = std::get_if<VelocityBoundary>(&boundaries_[d.boundary].condition);
+  if (!velocity) return 0.0;
+  const int vertex = d.dof / dof::per_vertex;
+  return velocity->velocity(mesh_.vertices[vertex], t)[d.dof % dof::per_vertex];
+}
+
+KernelParams FluidSolver::kernel_params(double inv_dt) const {
+  KernelParams k;
+  k.rho = params_.rho;
+  k.eta = params_.eta;
+  k.inv_dt = inv_dt;
+  k.viscous_form = params_.viscous_form;
+  k.convection = params_.convection;
+  k.supg = params_.supg;
+  k.pressure_stabilisation = params_.pressure_stabilisation;
+  return k;
+}
+
+void FluidSolver::set_state(const Eigen::VectorXd& state, double time) {
+  if (state.size() != state_.size())
+    throw InvalidInput("fluid state size", std::to_string(state.size()),
+                       "expected " + std::to_string(state_.size()) + " (3 per vertex)");
+  state_ = state;
+  time_ = time;
+}
+
+void FluidSolver::set_velocity(const std::function<Vector2(const Point&)>& u0, double time) {
+  state_.setZero();
+  for (int v = 0; v < mesh_.num_vertices(); ++v) {
+    const Vector2 u = u0(mesh_.vertices[v]);
+    state_[dof::index(v, dof::ux)] = u.x();
+    state_[dof::index(v, dof::uy)] = u.y();
+  }
+  time_ = time;
+}
+
+void FluidSolver::assemble_system(double t_new, double inv_dt) {
+  const auto start = Clock::now();
+  time_of_assembly_ = t_new;
+  std::fill(matrix_.valuePtr(), matrix_.valuePtr() + matrix_.nonZeros(), 0.0);
+  rhs_.setZero();
+  const KernelParams kp = kernel_params(inv_dt);
+  ElementTerms terms;
+  for (int t = 0; t < mesh_.num_triangles(); ++t) {
+    const auto& tri = mesh_.triangles[t];
+    std::array<Vector2, 3> w;
+    Vector9 u_old = Vector9::Zero();
+    for (int a = 0; a < 3; ++a) {
+      w[a] = Vector2(state_[dof::index(tri[a], dof::ux)], state_[dof::index(tri[a], dof::uy)]);
+      u_old[3 * a] = w[a].x();
+      u_old[3 * a + 1] = w[a].y();
+    }
+    element_terms(P1Triangle::of(mesh_, t), w, kp, terms);
+    const Matrix9 local = terms.time + terms.convection + terms.viscous + terms.coupling +
+                          terms.pressure_stabilisation + terms.supg_time + terms.supg_rest;
+    pattern_.add(matrix_, t, local);
+    const Vector9 b = (terms.time + terms.supg_time) * u_old;
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c) rhs_[dof::index(tri[a], c)] += b[3 * a + c];
+  }
+
+  for (const auto& edge : mesh_.boundary_edges) {
+    const auto* traction = std::get_if<TractionBoundary>(&boundaries_[boundary_of_tag_[edge.tag]].condition);
+    if (!traction) continue;
+    const EdgeQuadrature q(mesh_, edge);
+    const double pressure = traction->pressure ? traction->pressure(t_new) : 0.0;
+    for (const auto& g : q.points) {
+      Vector2 h = -pressure * q.normal;
+      if (traction->traction) h += traction->traction(g.x, t_new);
+      for (int a = 0; a < 2; ++a)
+        for (int i = 0; i < 2; ++i) rhs_[dof::index(edge.v[a], i)] += g.weight * g.shape[a] * h[i];
+      if (traction->backflow_stabilisation && params_.convection) {
+        const double inflow = std::min(q.value(state_, g, edge).dot(q.normal), 0.0);
+        const double coefficient = -0.5 * params_.rho * inflow * g.weight;
+        for (int a = 0; a < 2; ++a)
+          for (int b = 0; b < 2; ++b)
+            for (int i = 0; i < 2; ++i)
+              matrix_.coeffRef(dof::index(edge.v[a], i), dof::index(edge.v[b], i)) +=
+                  coefficient * g.shape[a] * g.shape[b];
+      }
+    }
+  }
+  times_.assembly += seconds_since(start);
+}
+
+void FluidSolver::apply_dirichlet(double t_new) {
+  const auto start = Clock::now();
+  // Save the original Dirichlet rows (their residual is the reaction force), then replace
+  // each by an identity row.
+  dirichlet_rows_.clear();
+  const int* outer = matrix_.outerIndexPtr();
+  const int* inner = matrix_.innerIndexPtr();
+  double* values = matrix_.valuePtr();
+  for (int column = 0; column < matrix_.cols(); ++column)
+    for (int k = outer[column]; k < outer[column + 1]; ++k) {
+      const int row = inner[k];
+      if (!is_dirichlet_[row]) continue;
+      if (values[k] != 0.0) dirichlet_rows_.push_back({dirichlet_slot_[row], column, values[k]});
+      values[k] = (row == column) ? 1.0 : 0.0;
+    }
+  for (int s = 0; s < static_cast<int>(dirichlet_.size()); ++s) {
+    dirichlet_rhs_[s] = rhs_[dirichlet_[s].dof];
+    rhs_[dirichlet_[s].dof] = dirichlet_value(dirichlet_[s], t_new);
+  }
+  times_.assembly += seconds_since(start);
+}
+
+void FluidSolver::assemble(double t_new, double dt) {
+  require(dt > 0.0, "time step dt", dt, "must be positive");
+  assemble_system(t_new, 1.0 / dt);
+  apply_dirichlet(t_new);
+  assembled_inv_dt_ = 1.0 / dt;
+}
+
+void FluidSolver::factorise() {
+  const auto start = Clock::now();
+  auto& f = *factorisation_;
+  if (!f.analysed) {
+    f.lu.analyzePattern(matrix_);
+    if (f.lu.info() != Eigen::Success)
+      throw LinearSolverError("UMFPACK symbolic analysis failed for the fluid matrix (" +
+                              std::to_string(matrix_.rows()) + " unknowns)");
+    f.analysed = true;
+  }
+  f.lu.factorize(matrix_);
+  if (f.lu.info() != Eigen::Success)
+    throw LinearSolverError("UMFPACK numeric factorisation failed at t = " + to_text(time_) +
+                            " (singular fluid matrix: check that the boundary conditions fix the velocity)");
+  times_.factorisation += seconds_since(start);
+}
+
+Eigen::VectorXd FluidSolver::solve(const Eigen::VectorXd& rhs) const {
+  const auto start = Clock::now();
+  Eigen::VectorXd x = factorisation_->lu.solve(rhs);
+  if (factorisation_->lu.info() != Eigen::Success) throw LinearSolverError("UMFPACK solve failed");
+  const_cast<PhaseTimes&>(times_).solve += seconds_since(start);
+  return x;
+}
+
+void FluidSolver::check_finite_and_bounded(const Eigen::VectorXd& solution, double t_new) const {
+  double max_speed = 0.0;
+  int max_vertex = 0;
+  for (int v = 0; v < mesh_.num_vertices(); ++v) {
+    const double ux = solution[dof::index(v, dof::ux)], uy = solution[dof::index(v, dof::uy)];
+    const double p = solution[dof::index(v, dof::p)];
+    const Point& x = mesh_.vertices[v];
+    const std::string where = " at vertex " + std::to_string(v) + " (" + to_text(x.x()) + ", " + to_text(x.y()) + ")";
+    if (!std::isfinite(ux) || !std::isfinite(uy)) throw Divergence(t_new, steps_ + 1, "velocity is not finite" + where);
+    if (!std::isfinite(p)) throw Divergence(t_new, steps_ + 1, "pressure is not finite" + where);
+    const double speed = std::hypot(ux, uy);
+    if (speed > max_speed) {
+      max_speed = speed;
+      max_vertex = v;
+    }
+  }
+  if (max_speed > params_.blowup_velocity) {
+    const Point& x = mesh_.vertices[max_vertex];
+    throw Divergence(t_new, steps_ + 1,
+                     "max |u| = " + to_text(max_speed) + " cm/s at (" + to_text(x.x()) + ", " + to_text(x.y()) +
+                         ") exceeds the blow-up limit fluid.blowup_velocity = " + to_text(params_.blowup_velocity));
+  }
+}
+
+const EnergyBudget& FluidSolver::accept(const Eigen::VectorXd& solution, double t_new, double constraint_power) {
+  check_finite_and_bounded(solution, t_new);
+  const auto start = Clock::now();
+  energy_ = evaluate_energy(solution, state_, assembled_inv_dt_, constraint_power);
+  times_.diagnostics += seconds_since(start);
+  state_ = solution;
+  time_ = t_new;
+  ++steps_;
+  return energy_;
+}
+
+const EnergyBudget& FluidSolver::step(double t_new, double dt) {
+  assemble(t_new, dt);
+  factorise();
+  const Eigen::VectorXd solution = solve(rhs_);
+  return accept(solution, t_new);
+}
+
+SteadyResult FluidSolver::solve_steady(const SteadyParams& params) {
+  require(params.tolerance > 0.0, "steady.tolerance", params.tolerance, "must be positive");
+  require(params.max_iterations >= 1, "steady.max_iterations", params.max_iterations, "must be at least 1");
+  require(params.pseudo_dt >= 0.0, "steady.pseudo_dt", params.pseudo_dt, "must be non-negative");
+  const double inv_dt = params.pseudo_dt > 0.0 ? 1.0 / params.pseudo_dt : 0.0;
+  const bool linear = !params_.convection && inv_dt == 0.0;
+  SteadyResult result;
+  for (result.iterations = 1; result.iterations <= params.max_iterations; ++result.iterations) {
+    assemble_system(time_, inv_dt);
+    apply_dirichlet(time_);
+    assembled_inv_dt_ = inv_dt;
+    factorise();
+    const Eigen::VectorXd solution = solve(rhs_);
+    double change = 0.0, size = 0.0;
+    for (int v = 0; v < mesh_.num_vertices(); ++v)
+      for (int c = 0; c < 2; ++c) {
+        const int i = dof::index(v, c);
+        change = std::max(change, std::abs(solution[i] - state_[i]));
+        size = std::max(size, std::abs(solution[i]));
+      }
+    result.change = size > 0.0 ? change / size : change;
+    accept(solution, time_);
+    if (linear || result.change <= params.tolerance) return result;
+  }
+  throw Error("steady solve did not converge in steady.max_iterations = " + std::to_string(params.max_iterations) +
+              " iterations (last relative change " + to_text(result.change) + ", tolerance " +
+              to_text(params.tolerance) + ")");
+}
+
+double FluidSolver::flow_rate(const std::string& tag) const {
+  const int id = mesh_.tag(tag);
+  double q = 0.0;
+  for (const auto& edge : mesh_.boundary_edges)
+    if (edge.tag == id) q += EdgeQuadrature(mesh_, edge).flow_rate(state_, edge);
+  return q;
+}
+
+Eigen::VectorXd FluidSolver::velocity_component(int component) const {
+  Eigen::VectorXd u(mesh_.num_vertices());
+  for (int v = 0; v < mesh_.num_vertices(); ++v) u[v] = state_[dof::index(v, component)];
+  return u;
+}
+
+Eigen::VectorXd FluidSolver::pressure() const { return velocity_component(dof::p); }
+
+std::vector<double> FluidSolver::velocity_field() const {
+  std::vector<double> u(2 * static_cast<std::size_t>(mesh_.num_vertices()));
+  for (int v = 0; v < mesh_.num_vertices(); ++v) {
+    u[2 * v] = state_[dof::index(v, dof::ux)];
+    u[2 * v + 1] = state_[dof::index(v, dof::uy)];
+  }
+  return u;
+}
+
+std::vector<double> FluidSolver::vorticity() const {
+  std::vector<double> sum(mesh_.num_vertices(), 0.0), weight(mesh_.num_vertices(), 0.0);
+  for (int t = 0; t < mesh_.num_triangles(); ++t) {
+    const auto k = P1Triangle::of(mesh_, t);
+    const auto& tri = mesh_.triangles[t];
+    double omega = 0.0;
+    for (int a = 0; a < 3; ++a)
+      omega += k.gradient[a].x() * state_[dof::index(tri[a], dof::uy)] -
+               k.gradient[a].y() * state_[dof::index(tri[a], dof::ux)];
+    for (int a = 0; a < 3; ++a) {
+      sum[tri[a]] += k.area * omega;
+      weight[tri[a]] += k.area;
+    }
+  }
+  for (int v = 0; v < mesh_.num_vertices(); ++v) sum[v] /= weight[v];
+  return sum;
+}
+
+}  // namespace engine

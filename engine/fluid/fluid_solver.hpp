@@ -1,0 +1,128 @@
+#pragma once
+// The P1/P1 stabilised Navier–Stokes solver on a fixed mesh (SPEC §2): one semi-implicit Euler
+// step is assemble (A(u^n), b) -> factorise -> solve -> accept (checks, energy budget). The steps
+// are public so that an embedded-surface constraint can be solved around the same factorisation.
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "engine/fem/block_pattern.hpp"
+#include "engine/fluid/energy_budget.hpp"
+#include "engine/fluid/fluid_params.hpp"
+#include "engine/fluid/ns_kernels.hpp"
+
+namespace engine {
+
+struct SteadyParams {
+  double tolerance = 1e-10;  // on max|u^{k+1} - u^k| / max|u^{k+1}|
+  int max_iterations = 200;
+  double pseudo_dt = 0.0;    // > 0: pseudo-time stepping; 0: plain Picard (Oseen) iteration
+};
+
+struct SteadyResult {
+  int iterations = 0;
+  double change = 0.0;  // last relative update
+};
+
+// Accumulated wall time per phase [s], for the benchmark.
+struct PhaseTimes {
+  double assembly = 0.0;
+  double factorisation = 0.0;
+  double solve = 0.0;
+  double diagnostics = 0.0;
+};
+
+class FluidSolver {
+ public:
+  // The mesh must outlive the solver. Throws InvalidInput for bad parameters or boundary specs.
+  FluidSolver(const Mesh& mesh, const FluidParams& params, std::vector<BoundarySpec> boundaries);
+  ~FluidSolver();
+  FluidSolver(const FluidSolver&) = delete;
+  FluidSolver& operator=(const FluidSolver&) = delete;
+
+  // State: interleaved (u_x, u_y, p) per vertex (see fem/dof_layout.hpp) at time().
+  const Eigen::VectorXd& state() const { return state_; }
+  double time() const { return time_; }
+  void set_state(const Eigen::VectorXd& state, double time);
+  // Velocity field u0(x) and zero pressure at `time`.
+  void set_velocity(const std::function<Vector2(const Point&)>& u0, double time);
+
+  // One semi-implicit Euler step from time() to t_new = time() + dt (pass t_new computed as
+  // t0 + n dt, so time does not drift). Returns the step's energy budget.
+  const EnergyBudget& step(double t_new, double dt);
+
+  // Steady solution at time(): Picard iteration on the convection (one solve for Stokes).
+  SteadyResult solve_steady(const SteadyParams& params);
+
+  // --- The pieces of a step, for constrained solves (embedded surfaces) ---
+  // A(u^n) and b for the step to t_new (Dirichlet rows replaced by identity rows).
+  void assemble(double t_new, double dt);
+  void factorise();
+  // x = A^{-1} rhs with the current factorisation.
+  Eigen::VectorXd solve(const Eigen::VectorXd& rhs) const;
+  const Eigen::VectorXd& rhs() const { return rhs_; }
+  const std::vector<char>& is_dirichlet() const { return is_dirichlet_; }
+  // Makes `solution` the state at t_new: checks it for NaN/Inf/blow-up (throws Divergence) and
+  // evaluates the energy budget; constraint_power is the power given to embedded surfaces.
+  const EnergyBudget& accept(const Eigen::VectorXd& solution, double t_new, double constraint_power = 0.0);
+
+  // --- Diagnostics of the current state ---
+  const EnergyBudget& energy() const { return energy_; }
+  double flow_rate(const std::string& tag) const;  // outward int u.n over the tag
+  Eigen::VectorXd velocity_component(int component) const;
+  Eigen::VectorXd pressure() const;
+  // Velocity as a 2-component vertex field (x0, y0, x1, y1, ...).
+  std::vector<double> velocity_field() const;
+  // Vorticity du_y/dx - du_x/dy: constant per triangle, averaged to vertices with area weights.
+  std::vector<double> vorticity() const;
+
+  const Mesh& mesh() const { return mesh_; }
+  const FluidParams& params() const { return params_; }
+  const PhaseTimes& phase_times() const { return times_; }
+  long steps_taken() const { return steps_; }
+
+ private:
+  struct DirichletDof {
+    int dof;
+    int boundary;  // index into boundaries_
+  };
+  struct DirichletEntry {  // one entry of an original (unconstrained) Dirichlet row
+    int slot, column;       // slot: index into dirichlet_
+    double value;
+  };
+
+  void build_dirichlet_dofs();
+  double dirichlet_value(const DirichletDof& d, double t) const;
+  KernelParams kernel_params(double inv_dt) const;
+  void assemble_system(double t_new, double inv_dt);
+  void apply_dirichlet(double t_new);
+  void check_finite_and_bounded(const Eigen::VectorXd& solution, double t_new) const;
+  EnergyBudget evaluate_energy(const Eigen::VectorXd& u_new, const Eigen::VectorXd& u_old, double inv_dt,
+                               double constraint_power) const;
+
+  const Mesh& mesh_;
+  FluidParams params_;
+  std::vector<BoundarySpec> boundaries_;
+  std::vector<int> boundary_of_tag_;  // mesh tag -> index into boundaries_
+  BlockPattern pattern_;
+  SparseMatrix matrix_;
+  Eigen::VectorXd rhs_;
+  std::vector<DirichletDof> dirichlet_;
+  std::vector<char> is_dirichlet_;
+  std::vector<int> dirichlet_slot_;             // dof -> index into dirichlet_, or -1
+  std::vector<DirichletEntry> dirichlet_rows_;  // saved before row replacement (reactions)
+  Eigen::VectorXd dirichlet_rhs_;               // original b at dirichlet_ dofs
+
+  Eigen::VectorXd state_;
+  double time_ = 0.0;
+  long steps_ = 0;
+  double assembled_inv_dt_ = 0.0;  // 1/dt of the current assembly (0: steady); the energy needs it
+  double time_of_assembly_ = 0.0;  // time at which the boundary data were evaluated
+  EnergyBudget energy_;
+  PhaseTimes times_;
+
+  struct Factorisation;
+  std::unique_ptr<Factorisation> factorisation_;
+};
+
+}  // namespace engine

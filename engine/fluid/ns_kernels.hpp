@@ -1,0 +1,48 @@
+#pragma once
+// Element kernels of the semi-implicit P1/P1 Navier–Stokes step (SPEC §2): pure functions of
+// one triangle's geometry and the advecting velocity w = u^n at its vertices. Each term is kept
+// apart so the energy bookkeeping tests the very matrices the assembly sums (SPEC §3).
+//
+// Local dof 3a + c: vertex a of the triangle, component c (0: u_x, 1: u_y, 2: p).
+// Momentum row (a, i) is tested with v = phi_a e_i, continuity row (a, p) with q = phi_a:
+//   rho/dt (u - u^n, v) + c(w; u, v) + a(u, v) - (p, div v) + supg(w; u, p, v) = <h, v>_Gamma_N
+//   (q, div u) + S(p, q) = 0
+#include "engine/fem/block_pattern.hpp"
+#include "engine/fem/p1_triangle.hpp"
+#include "engine/fluid/fluid_params.hpp"
+
+namespace engine {
+
+struct KernelParams {
+  double rho = 1.0;
+  double eta = 0.03;
+  double inv_dt = 0.0;  // 1/dt; 0 in a steady (Picard) solve: no time derivative
+  ViscousForm viscous_form = ViscousForm::symmetric;
+  bool convection = true;
+  bool supg = true;
+  double pressure_stabilisation = 0.01;  // alpha of Brezzi–Pitkäranta
+};
+
+struct ElementTerms {
+  Matrix9 time;                    // rho/dt (u, v)                      (consistent mass)
+  Matrix9 convection;              // rho (w.grad u, v) + rho/2 (div w u, v)  (Temam, skew-symmetric)
+  Matrix9 viscous;                 // 2 eta (D u, D v) or eta (grad u, grad v)
+  Matrix9 coupling;                // -(p, div v) and (q, div u): U^T coupling U = 0 identically
+  Matrix9 pressure_stabilisation;  // alpha h_K^2/eta (grad p, grad q)
+  Matrix9 supg_time;               // tau (w.grad v, rho/dt u)
+  Matrix9 supg_rest;               // tau (w.grad v, rho w.grad u + grad p)
+  // Right-hand side from u^n: (time + supg_time) U^n.
+};
+
+// Fills `terms` for one triangle. w: advecting velocity at the three vertices.
+void element_terms(const P1Triangle& k, const std::array<Vector2, 3>& w, const KernelParams& params,
+                   ElementTerms& terms);
+
+// SUPG parameter (Tezduyar): tau = ((2/dt)^2 + (2|w|/h_w)^2 + (4 nu/h_w^2)^2)^(-1/2), with the
+// element length along the flow h_w = 2|w| / sum_a |w.grad phi_a| (the diameter when w = 0).
+double supg_tau(const P1Triangle& k, const Vector2& w_mean, const KernelParams& params);
+
+// Consistent P1 mass matrix entry int phi_a phi_b = area/12 (1 + delta_ab).
+inline double mass_entry(double area, int a, int b) { return area / 12.0 * (a == b ? 2.0 : 1.0); }
+
+}  // namespace engine
