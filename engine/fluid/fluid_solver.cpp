@@ -3,6 +3,7 @@
 #include <Eigen/UmfPackSupport>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 
 #include "engine/common/errors.hpp"
 #include "engine/fluid/boundary_quadrature.hpp"
@@ -32,6 +33,17 @@ int normal_component(const Mesh& mesh, int tag, const std::string& name) {
 }
 
 }  // namespace
+
+// UMFPACK settings, chosen by measurement (docs/performance.md): the pattern is symmetric
+// (a full 3x3 block per vertex pair), so the symmetric strategy (AMD on A + A^T, diagonal
+// pivoting preferred) fits; AVS_UMFPACK_STRATEGY / AVS_UMFPACK_IRSTEP override for experiments.
+template <class Control>
+void configure_umfpack(Control& control) {
+  control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
+  if (const char* s = std::getenv("AVS_UMFPACK_STRATEGY")) control[UMFPACK_STRATEGY] = std::atof(s);
+  if (const char* s = std::getenv("AVS_UMFPACK_IRSTEP")) control[UMFPACK_IRSTEP] = std::atof(s);
+  if (const char* s = std::getenv("AVS_UMFPACK_ORDERING")) control[UMFPACK_ORDERING] = std::atof(s);
+}
 
 struct FluidSolver::Factorisation {
   Eigen::UmfPackLU<SparseMatrix> lu;
@@ -214,6 +226,7 @@ void FluidSolver::factorise() {
   const auto start = Clock::now();
   auto& f = *factorisation_;
   if (!f.analysed) {
+    configure_umfpack(f.lu.umfpackControl());
     f.lu.analyzePattern(matrix_);
     if (f.lu.info() != Eigen::Success)
       throw LinearSolverError("UMFPACK symbolic analysis failed for the fluid matrix (" +
