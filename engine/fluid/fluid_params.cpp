@@ -13,6 +13,13 @@ void validate(const FluidParams& params, const std::vector<BoundarySpec>& bounda
           "must be non-negative");
   require(params.blowup_velocity > 0.0, "fluid.blowup_velocity", params.blowup_velocity, "must be positive");
 
+  const auto& ls = params.linear_solver;
+  require(ls.refactorisation_interval >= 1, "linear_solver.refactorisation_interval", ls.refactorisation_interval,
+          "must be at least 1");
+  require(ls.krylov_tolerance > 0.0 && ls.krylov_tolerance < 1.0, "linear_solver.krylov_tolerance",
+          ls.krylov_tolerance, "must lie in (0, 1)");
+  require(ls.max_krylov_iterations >= 1, "linear_solver.max_krylov_iterations", ls.max_krylov_iterations,
+          "must be at least 1");
   std::set<std::string> seen;
   for (const auto& b : boundaries) {
     if (!mesh.has_tag(b.tag)) {

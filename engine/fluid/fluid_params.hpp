@@ -14,6 +14,16 @@ enum class ViscousForm {
   gradient,   // eta grad u : grad v: "do-nothing" form; natural condition eta du/dn - p n
 };
 
+// How each step's linear system is solved. interval 1: a fresh LU factorisation every step.
+// interval k > 1: factorise on steps 1, k+1, 2k+1, ... (tied to the step index, so a restart at a
+// multiple of k reproduces the run bit for bit) and in between solve by GMRES preconditioned
+// with the last factorisation, falling back to a fresh factorisation if GMRES does not converge.
+struct LinearSolverParams {
+  int refactorisation_interval = 10;  // measured 3.4x faster than 1 at equal results (docs/performance.md)
+  double krylov_tolerance = 1e-12;  // on |b - A x| / |b|
+  int max_krylov_iterations = 30;
+};
+
 struct FluidParams {
   double rho = 1.0;    // density [g/cm^3]
   double eta = 0.03;   // dynamic viscosity [P = g/(cm s)]
@@ -24,6 +34,7 @@ struct FluidParams {
   double pressure_stabilisation = 0.01;
   // A step whose max |u| exceeds this is a blow-up [cm/s] (1e4 cm/s = 100 m/s: not blood flow).
   double blowup_velocity = 1.0e4;
+  LinearSolverParams linear_solver;
 };
 
 using Vector2 = Eigen::Vector2d;

@@ -1,11 +1,11 @@
 #include "engine/fluid/fluid_solver.hpp"
 
-#include <Eigen/UmfPackSupport>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 
 #include "engine/common/errors.hpp"
+#include "engine/fem/gmres.hpp"
 #include "engine/fluid/boundary_quadrature.hpp"
 
 namespace engine {
@@ -34,25 +34,8 @@ int normal_component(const Mesh& mesh, int tag, const std::string& name) {
 
 }  // namespace
 
-// UMFPACK settings, chosen by measurement (docs/performance.md): the pattern is symmetric
-// (a full 3x3 block per vertex pair), so the symmetric strategy (AMD on A + A^T, diagonal
-// pivoting preferred) fits; AVS_UMFPACK_STRATEGY / AVS_UMFPACK_IRSTEP override for experiments.
-template <class Control>
-void configure_umfpack(Control& control) {
-  control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
-  if (const char* s = std::getenv("AVS_UMFPACK_STRATEGY")) control[UMFPACK_STRATEGY] = std::atof(s);
-  if (const char* s = std::getenv("AVS_UMFPACK_IRSTEP")) control[UMFPACK_IRSTEP] = std::atof(s);
-  if (const char* s = std::getenv("AVS_UMFPACK_ORDERING")) control[UMFPACK_ORDERING] = std::atof(s);
-}
-
-struct FluidSolver::Factorisation {
-  Eigen::UmfPackLU<SparseMatrix> lu;
-  bool analysed = false;
-};
-
 FluidSolver::FluidSolver(const Mesh& mesh, const FluidParams& params, std::vector<BoundarySpec> boundaries)
-    : mesh_(mesh), params_(params), boundaries_(std::move(boundaries)), pattern_(mesh),
-      factorisation_(std::make_unique<Factorisation>()) {
+    : mesh_(mesh), params_(params), boundaries_(std::move(boundaries)), pattern_(mesh) {
   validate(params_, boundaries_, mesh_);
   boundary_of_tag_.assign(mesh_.tag_names.size(), -1);
   for (int k = 0; k < static_cast<int>(boundaries_.size()); ++k) boundary_of_tag_[mesh_.tag(boundaries_[k].tag)] = k;
@@ -61,8 +44,6 @@ FluidSolver::FluidSolver(const Mesh& mesh, const FluidParams& params, std::vecto
   rhs_ = Eigen::VectorXd::Zero(pattern_.size());
   build_dirichlet_dofs();
 }
-
-FluidSolver::~FluidSolver() = default;
 
 void FluidSolver::build_dirichlet_dofs() {
   // Priority where conditions meet at a corner: no-slip > prescribed velocity > one component.
@@ -220,32 +201,41 @@ void FluidSolver::assemble(double t_new, double dt) {
   assemble_system(t_new, 1.0 / dt);
   apply_dirichlet(t_new);
   assembled_inv_dt_ = 1.0 / dt;
+  factorisation_is_current_ = false;
 }
 
 void FluidSolver::factorise() {
   const auto start = Clock::now();
-  auto& f = *factorisation_;
-  if (!f.analysed) {
-    configure_umfpack(f.lu.umfpackControl());
-    f.lu.analyzePattern(matrix_);
-    if (f.lu.info() != Eigen::Success)
-      throw LinearSolverError("UMFPACK symbolic analysis failed for the fluid matrix (" +
-                              std::to_string(matrix_.rows()) + " unknowns)");
-    f.analysed = true;
-  }
-  f.lu.factorize(matrix_);
-  if (f.lu.info() != Eigen::Success)
-    throw LinearSolverError("UMFPACK numeric factorisation failed at t = " + to_text(time_) +
-                            " (singular fluid matrix: check that the boundary conditions fix the velocity)");
+  lu_.factorise(matrix_);
+  factorisation_is_current_ = true;
+  ++counts_.factorisations;
   times_.factorisation += seconds_since(start);
 }
 
-Eigen::VectorXd FluidSolver::solve(const Eigen::VectorXd& rhs) const {
+Eigen::VectorXd FluidSolver::solve(const Eigen::VectorXd& rhs) {
   const auto start = Clock::now();
-  Eigen::VectorXd x = factorisation_->lu.solve(rhs);
-  if (factorisation_->lu.info() != Eigen::Success) throw LinearSolverError("UMFPACK solve failed");
-  const_cast<PhaseTimes&>(times_).solve += seconds_since(start);
+  Eigen::VectorXd x;
+  if (!factorisation_is_current_ && lu_.factorised()) {
+    const auto& ls = params_.linear_solver;
+    const KrylovResult r = gmres(matrix_, rhs, x, [this](const Eigen::VectorXd& v, Eigen::VectorXd& z) { lu_.solve(v, z); },
+                                 ls.krylov_tolerance, ls.max_krylov_iterations);
+    ++counts_.krylov_solves;
+    counts_.krylov_iterations += r.iterations;
+    if (r.converged) {
+      times_.solve += seconds_since(start);
+      return x;
+    }
+    ++counts_.krylov_fallbacks;
+  }
+  if (!factorisation_is_current_) factorise();
+  lu_.solve(rhs, x);
+  ++counts_.direct_solves;
+  times_.solve += seconds_since(start);
   return x;
+}
+
+bool FluidSolver::refactorises_at(long n) const {
+  return (n - 1) % params_.linear_solver.refactorisation_interval == 0;
 }
 
 void FluidSolver::check_finite_and_bounded(const Eigen::VectorXd& solution, double t_new) const {
@@ -285,7 +275,7 @@ const EnergyBudget& FluidSolver::accept(const Eigen::VectorXd& solution, double 
 
 const EnergyBudget& FluidSolver::step(double t_new, double dt) {
   assemble(t_new, dt);
-  factorise();
+  if (refactorises_at(steps_ + 1) || !lu_.factorised()) factorise();
   const Eigen::VectorXd solution = solve(rhs_);
   return accept(solution, t_new);
 }
@@ -301,6 +291,7 @@ SteadyResult FluidSolver::solve_steady(const SteadyParams& params) {
     assemble_system(time_, inv_dt);
     apply_dirichlet(time_);
     assembled_inv_dt_ = inv_dt;
+    factorisation_is_current_ = false;
     factorise();
     const Eigen::VectorXd solution = solve(rhs_);
     double change = 0.0, size = 0.0;

@@ -3,10 +3,10 @@
 // step is assemble (A(u^n), b) -> factorise -> solve -> accept (checks, energy budget). The steps
 // are public so that an embedded-surface constraint can be solved around the same factorisation.
 #include <Eigen/Core>
-#include <memory>
 #include <vector>
 
 #include "engine/fem/block_pattern.hpp"
+#include "engine/fem/umfpack_lu.hpp"
 #include "engine/fluid/energy_budget.hpp"
 #include "engine/fluid/fluid_params.hpp"
 #include "engine/fluid/ns_kernels.hpp"
@@ -32,11 +32,19 @@ struct PhaseTimes {
   double diagnostics = 0.0;
 };
 
+// Counts of the linear-algebra work done so far.
+struct SolverCounts {
+  long factorisations = 0;
+  long direct_solves = 0;
+  long krylov_solves = 0;
+  long krylov_iterations = 0;
+  long krylov_fallbacks = 0;  // GMRES did not converge: refactorised and solved directly
+};
+
 class FluidSolver {
  public:
   // The mesh must outlive the solver. Throws InvalidInput for bad parameters or boundary specs.
   FluidSolver(const Mesh& mesh, const FluidParams& params, std::vector<BoundarySpec> boundaries);
-  ~FluidSolver();
   FluidSolver(const FluidSolver&) = delete;
   FluidSolver& operator=(const FluidSolver&) = delete;
 
@@ -57,10 +65,15 @@ class FluidSolver {
   // --- The pieces of a step, for constrained solves (embedded surfaces) ---
   // A(u^n) and b for the step to t_new (Dirichlet rows replaced by identity rows).
   void assemble(double t_new, double dt);
+  // LU factorisation of the assembled matrix.
   void factorise();
-  // x = A^{-1} rhs with the current factorisation.
-  Eigen::VectorXd solve(const Eigen::VectorXd& rhs) const;
+  // x = A^{-1} rhs for the assembled matrix: a direct solve when the factorisation is of this
+  // matrix, else GMRES preconditioned by the last factorisation (see LinearSolverParams).
+  Eigen::VectorXd solve(const Eigen::VectorXd& rhs);
+  // Whether step number `n` (1-based) refactorises under params().linear_solver.
+  bool refactorises_at(long n) const;
   const Eigen::VectorXd& rhs() const { return rhs_; }
+  const SparseMatrix& matrix() const { return matrix_; }
   const std::vector<char>& is_dirichlet() const { return is_dirichlet_; }
   // Makes `solution` the state at t_new: checks it for NaN/Inf/blow-up (throws Divergence) and
   // evaluates the energy budget; constraint_power is the power given to embedded surfaces.
@@ -79,6 +92,7 @@ class FluidSolver {
   const Mesh& mesh() const { return mesh_; }
   const FluidParams& params() const { return params_; }
   const PhaseTimes& phase_times() const { return times_; }
+  const SolverCounts& solver_counts() const { return counts_; }
   long steps_taken() const { return steps_; }
 
  private:
@@ -120,9 +134,9 @@ class FluidSolver {
   double time_of_assembly_ = 0.0;  // time at which the boundary data were evaluated
   EnergyBudget energy_;
   PhaseTimes times_;
-
-  struct Factorisation;
-  std::unique_ptr<Factorisation> factorisation_;
+  SolverCounts counts_;
+  UmfpackLu lu_;
+  bool factorisation_is_current_ = false;  // lu_ holds the factors of matrix_ as assembled now
 };
 
 }  // namespace engine

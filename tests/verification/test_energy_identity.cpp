@@ -20,13 +20,21 @@ struct CycleTotals {
 
 }  // namespace
 
-TEST(EnergyIdentity, PaperTubeClosesEveryStepOverOneCycle) {
+class EnergyIdentityPaperTube : public ::testing::TestWithParam<int> {};
+
+// Parameter: the refactorisation interval (1: direct solve every step; 10: GMRES preconditioned
+// by the LU of every 10th step, tolerance 1e-12).
+INSTANTIATE_TEST_SUITE_P(RefactorisationInterval, EnergyIdentityPaperTube, ::testing::Values(1, 10));
+
+TEST_P(EnergyIdentityPaperTube, ClosesEveryStepOverOneCycle) {
   ChannelMeshParams mp;
   mp.h = 1.0 / 16;
   const Mesh mesh = make_half_channel(mp);
   ChannelBoundaryOptions bc;
   bc.inlet_pressure = PaperPulse{};
-  FluidSolver solver(mesh, FluidParams{}, channel_boundaries(bc));
+  FluidParams fluid;
+  fluid.linear_solver.refactorisation_interval = GetParam();
+  FluidSolver solver(mesh, fluid, channel_boundaries(bc));
   const double dt = 1e-3;
   CycleTotals total;
   double worst_ratio = 0.0, worst_mass = 0.0;

@@ -84,7 +84,9 @@ void expect_second_order(const PoiseuilleCase& c, const char* label) {
                 s.max_pressure_error / (c.gradient * c.length));
     // No checkerboard: the nodal pressure follows the imposed linear drop everywhere. 2 % of the
     // drop is far below the O(1) node-to-node swings of an unstable P1/P1 pressure.
-    if (h <= 1.0 / 16) EXPECT_LT(s.max_pressure_error, 0.02 * c.gradient * c.length) << label << " h = " << h;
+    if (h <= 1.0 / 16) {
+      EXPECT_LT(s.max_pressure_error, 0.02 * c.gradient * c.length) << label << " h = " << h;
+    }
   }
   for (std::size_t i = 1; i < errors.size(); ++i)
     std::printf("%s order %zu: %.3f\n", label, i, test_support::observed_order(errors[i - 1], errors[i]));

@@ -1,0 +1,62 @@
+#include "engine/fem/umfpack_lu.hpp"
+
+#include <umfpack.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "engine/common/errors.hpp"
+
+namespace engine {
+
+static_assert(UMFPACK_CONTROL == 20, "control_ is sized for UMFPACK_CONTROL");
+
+UmfpackLu::UmfpackLu() {
+  umfpack_di_defaults(control_);
+  // The pattern is structurally symmetric (a full 3x3 block per vertex pair): AMD on A + A^T
+  // with diagonal pivoting preferred measured 2-3x faster than the unsymmetric COLAMD strategy
+  // on the fluid matrix (docs/performance.md). AVS_UMFPACK_ORDERING overrides for experiments.
+  control_[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
+  if (const char* s = std::getenv("AVS_UMFPACK_ORDERING")) control_[UMFPACK_ORDERING] = std::atof(s);
+}
+
+UmfpackLu::~UmfpackLu() {
+  if (numeric_) umfpack_di_free_numeric(&numeric_);
+  if (symbolic_) umfpack_di_free_symbolic(&symbolic_);
+}
+
+void UmfpackLu::factorise(const SparseMatrix& a) {
+  double info[UMFPACK_INFO];
+  if (!symbolic_) {
+    const int status = umfpack_di_symbolic(static_cast<int>(a.rows()), static_cast<int>(a.cols()), a.outerIndexPtr(),
+                                           a.innerIndexPtr(), a.valuePtr(), &symbolic_, control_, info);
+    if (status != UMFPACK_OK)
+      throw LinearSolverError("UMFPACK symbolic analysis failed (status " + std::to_string(status) + ") for " +
+                              std::to_string(a.rows()) + " unknowns");
+  }
+  if (numeric_) umfpack_di_free_numeric(&numeric_);
+  const int status =
+      umfpack_di_numeric(a.outerIndexPtr(), a.innerIndexPtr(), a.valuePtr(), symbolic_, &numeric_, control_, info);
+  if (status != UMFPACK_OK) {
+    if (numeric_) umfpack_di_free_numeric(&numeric_);
+    numeric_ = nullptr;
+    throw LinearSolverError(status == UMFPACK_WARNING_singular_matrix
+                                ? "UMFPACK: the fluid matrix is singular (do the boundary conditions fix the velocity?)"
+                                : "UMFPACK numeric factorisation failed (status " + std::to_string(status) + ")");
+  }
+  pattern_ = &a;
+}
+
+void UmfpackLu::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+  if (!numeric_) throw LinearSolverError("UMFPACK solve before any factorisation");
+  x.resize(b.size());
+  double control[UMFPACK_CONTROL];
+  std::copy(control_, control_ + UMFPACK_CONTROL, control);
+  control[UMFPACK_IRSTEP] = 0;  // no refinement: the arrays of pattern_ may hold a newer matrix
+  double info[UMFPACK_INFO];
+  const int status = umfpack_di_solve(UMFPACK_A, pattern_->outerIndexPtr(), pattern_->innerIndexPtr(),
+                                      pattern_->valuePtr(), x.data(), b.data(), numeric_, control, info);
+  if (status != UMFPACK_OK) throw LinearSolverError("UMFPACK solve failed (status " + std::to_string(status) + ")");
+}
+
+}  // namespace engine

@@ -1,0 +1,85 @@
+#include "engine/run/fluid_observers.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "engine/common/errors.hpp"
+
+namespace engine {
+
+std::vector<CsvColumn> SeriesRecorder::columns() {
+  const std::string power = "erg/(s cm)";
+  return {{"step", "1"},           {"t", "s"},
+          {"p_in", "dyn/cm^2"},    {"Q_in", "cm^2/s"},
+          {"Q_out", "cm^2/s"},     {"E_k", "erg/cm"},
+          {"dEk_dt", power},       {"P_in", power},
+          {"P_out", power},        {"P_visc", power},
+          {"D_time", power},       {"D_pstab", power},
+          {"D_supg", power},       {"D_backflow", power},
+          {"P_num", power}};
+}
+
+SeriesRecorder::SeriesRecorder(std::filesystem::path file, TimeFunction inlet_pressure, std::string inlet_tag,
+                               std::string outlet_tag)
+    : csv_(std::move(file), columns()), inlet_pressure_(std::move(inlet_pressure)),
+      inlet_tag_(std::move(inlet_tag)), outlet_tag_(std::move(outlet_tag)) {}
+
+void SeriesRecorder::on_step(const FluidSolver& solver, long n) {
+  const EnergyBudget& e = solver.energy();
+  const BoundaryFlux* inlet = e.boundary(inlet_tag_);
+  const BoundaryFlux* outlet = e.boundary(outlet_tag_);
+  if (!inlet || !outlet) throw InvalidInput("series boundary tags", inlet_tag_ + ", " + outlet_tag_, "not in the run");
+  const double t = solver.time();
+  const double row[] = {static_cast<double>(n),
+                        t,
+                        inlet_pressure_ ? inlet_pressure_(t) : 0.0,
+                        -inlet->flow_rate,
+                        outlet->flow_rate,
+                        e.kinetic_energy,
+                        e.kinetic_energy_rate,
+                        inlet->power_in(),
+                        -outlet->power_in(),
+                        e.viscous_dissipation,
+                        e.time_dissipation,
+                        e.pressure_stabilisation,
+                        e.supg_work,
+                        e.backflow_dissipation(),
+                        e.residual()};
+  csv_.append(row);
+}
+
+void SeriesRecorder::on_finish(const FluidSolver&, bool completed) {
+  if (completed) csv_.commit();
+}
+
+SnapshotWriter::SnapshotWriter(std::filesystem::path folder, const TimeGrid& grid, const std::vector<double>& times)
+    : folder_(std::move(folder)), collection_(folder_ / "fields.pvd") {
+  for (double t : times) {
+    const long n = std::lround((t - grid.t0) / grid.dt);
+    if (n < 0 || n > grid.steps)
+      throw InvalidInput("snapshot time", to_text(t), "outside the simulated interval");
+    steps_.push_back(n);
+  }
+  std::sort(steps_.begin(), steps_.end());
+  steps_.erase(std::unique(steps_.begin(), steps_.end()), steps_.end());
+}
+
+void SnapshotWriter::on_step(const FluidSolver& solver, long n) {
+  if (std::binary_search(steps_.begin(), steps_.end(), n)) write(solver, n);
+}
+
+void SnapshotWriter::write(const FluidSolver& solver, long n) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "fields_%06ld.vtu", n);
+  const std::vector<double> velocity = solver.velocity_field();
+  const Eigen::VectorXd pressure = solver.pressure();
+  const std::vector<double> vorticity = solver.vorticity();
+  write_vtu(folder_ / name, solver.mesh(),
+            {{"velocity", 2, velocity},
+             {"pressure", 1, std::span<const double>(pressure.data(), static_cast<std::size_t>(pressure.size()))},
+             {"vorticity", 1, vorticity}});
+  collection_.add(solver.time(), name);
+}
+
+}  // namespace engine
