@@ -16,5 +16,6 @@ foreach(source IN LISTS TEST_SOURCES)
   else()
     set(label quick)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # One BLAS thread per test: ctest runs tests in parallel on the cores already.
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OPENBLAS_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
 endforeach()
