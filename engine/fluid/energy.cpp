@@ -1,6 +1,7 @@
-// Energy budget of a step (SPEC §3): every term is the discrete momentum equation tested with
-// v = u^{n+1} (and continuity with q = p^{n+1}), split by origin, from the same element kernels
-// and boundary quadrature the assembly used. Whatever the split leaves is P_num.
+// Energy budget of a step (SPEC §3): the discrete momentum equation tested with v = u^{n+1}
+// (and continuity with q = p^{n+1}), split by origin. Each term is evaluated pointwise from its
+// formula, independently of the assembled matrix (and with the same exact quadratures), so the
+// residual P_num checks the assembly and the solve together.
 #include <algorithm>
 
 #include "engine/fluid/boundary_quadrature.hpp"
@@ -8,40 +9,58 @@
 
 namespace engine {
 
+namespace {
+
+// int |u|^2 over a triangle for P1 u with vertex values u_a: u^T M u with the consistent mass
+// matrix M = area/12 (I + 1 1^T).
+double mass_norm(double area, const std::array<Vector2, 3>& u) {
+  return area / 12.0 * (u[0].squaredNorm() + u[1].squaredNorm() + u[2].squaredNorm() + (u[0] + u[1] + u[2]).squaredNorm());
+}
+
+}  // namespace
+
 EnergyBudget FluidSolver::evaluate_energy(const Eigen::VectorXd& u_new, const Eigen::VectorXd& u_old,
                                           double inv_dt, double constraint_power) const {
   EnergyBudget e;
   e.constraint_power = constraint_power;
   const KernelParams kp = kernel_params(inv_dt);
-  ElementTerms terms;
+  const bool supg = params_.convection && params_.supg;
   double energy_old = 0.0, difference_norm = 0.0;
   for (int t = 0; t < mesh_.num_triangles(); ++t) {
     const auto& tri = mesh_.triangles[t];
-    std::array<Vector2, 3> w;
-    Vector9 now, before;
-    for (int a = 0; a < 3; ++a) {
-      for (int c = 0; c < 3; ++c) {
-        now[3 * a + c] = u_new[dof::index(tri[a], c)];
-        before[3 * a + c] = c < 2 ? u_old[dof::index(tri[a], c)] : 0.0;
-      }
-      w[a] = Vector2(before[3 * a], before[3 * a + 1]);
-    }
     const auto k = P1Triangle::of(mesh_, t);
-    element_terms(k, w, kp, terms);
-    e.viscous_dissipation += now.dot(terms.viscous * now);
-    e.pressure_stabilisation += now.dot(terms.pressure_stabilisation * now);
-    const Vector9 change = now - before;  // pressure entries unused by the velocity-only matrices
-    e.supg_work += now.dot(terms.supg_time * change + terms.supg_rest * now);
-    // Kinetic energies and |u^{n+1} - u^n|^2 with the consistent mass matrix (time = rho/dt M).
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) {
-        const double m = mass_entry(k.area, a, b);
-        for (int i = 0; i < 2; ++i) {
-          e.kinetic_energy += 0.5 * params_.rho * m * now[3 * a + i] * now[3 * b + i];
-          energy_old += 0.5 * params_.rho * m * before[3 * a + i] * before[3 * b + i];
-          difference_norm += m * change[3 * a + i] * change[3 * b + i];
-        }
-      }
+    std::array<Vector2, 3> u, w, change;
+    Eigen::Matrix2d grad_u = Eigen::Matrix2d::Zero();  // (i, j) = d u_i / d x_j
+    Vector2 grad_p = Vector2::Zero();
+    for (int a = 0; a < 3; ++a) {
+      u[a] = Vector2(u_new[dof::index(tri[a], dof::ux)], u_new[dof::index(tri[a], dof::uy)]);
+      w[a] = Vector2(u_old[dof::index(tri[a], dof::ux)], u_old[dof::index(tri[a], dof::uy)]);
+      change[a] = u[a] - w[a];
+      grad_u += u[a] * k.gradient[a].transpose();
+      grad_p += u_new[dof::index(tri[a], dof::p)] * k.gradient[a];
+    }
+    if (params_.viscous_form == ViscousForm::symmetric) {
+      const Eigen::Matrix2d d = 0.5 * (grad_u + grad_u.transpose());
+      e.viscous_dissipation += 2.0 * params_.eta * k.area * d.squaredNorm();
+    } else {
+      e.viscous_dissipation += params_.eta * k.area * grad_u.squaredNorm();
+    }
+    e.pressure_stabilisation +=
+        params_.pressure_stabilisation * k.diameter * k.diameter / params_.eta * k.area * grad_p.squaredNorm();
+    e.kinetic_energy += 0.5 * params_.rho * mass_norm(k.area, u);
+    energy_old += 0.5 * params_.rho * mass_norm(k.area, w);
+    difference_norm += mass_norm(k.area, change);
+    if (!supg) continue;
+    // SUPG tested with v = u: sum_q tau area/3 (w_q . grad) u . R_q, the residual
+    // R_q = rho/dt (u - u^n)(x_q) + rho (w_q . grad) u + grad p at each midpoint x_q.
+    const double tau = supg_tau(k, (w[0] + w[1] + w[2]) / 3.0, kp);
+    for (const auto& lambda : P1Triangle::midpoint_rule) {
+      const Vector2 w_q = lambda[0] * w[0] + lambda[1] * w[1] + lambda[2] * w[2];
+      const Vector2 change_q = lambda[0] * change[0] + lambda[1] * change[1] + lambda[2] * change[2];
+      const Vector2 advection = grad_u * w_q;
+      const Vector2 residual = params_.rho * inv_dt * change_q + params_.rho * advection + grad_p;
+      e.supg_work += tau * k.area / 3.0 * advection.dot(residual);
+    }
   }
   e.kinetic_energy_rate = (e.kinetic_energy - energy_old) * inv_dt;
   e.time_dissipation = 0.5 * params_.rho * inv_dt * difference_norm;

@@ -86,6 +86,13 @@ void FluidSolver::build_dirichlet_dofs() {
       dirichlet_.push_back({i, source[i]});
     }
   dirichlet_rhs_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(dirichlet_.size()));
+
+  dirichlet_rows_.clear();
+  const int* outer = matrix_.outerIndexPtr();
+  const int* inner = matrix_.innerIndexPtr();
+  for (int column = 0; column < matrix_.cols(); ++column)
+    for (int k = outer[column]; k < outer[column + 1]; ++k)
+      if (is_dirichlet_[inner[k]]) dirichlet_rows_.push_back({k, dirichlet_slot_[inner[k]], column, inner[k] == column, 0.0});
 }
 
 double FluidSolver::dirichlet_value(const DirichletDof& d, double t) const {
@@ -131,23 +138,17 @@ void FluidSolver::assemble_system(double t_new, double inv_dt) {
   std::fill(matrix_.valuePtr(), matrix_.valuePtr() + matrix_.nonZeros(), 0.0);
   rhs_.setZero();
   const KernelParams kp = kernel_params(inv_dt);
-  ElementTerms terms;
+  Matrix9 local;
+  Vector9 b;
   for (int t = 0; t < mesh_.num_triangles(); ++t) {
     const auto& tri = mesh_.triangles[t];
     std::array<Vector2, 3> w;
-    Vector9 u_old = Vector9::Zero();
-    for (int a = 0; a < 3; ++a) {
-      w[a] = Vector2(state_[dof::index(tri[a], dof::ux)], state_[dof::index(tri[a], dof::uy)]);
-      u_old[3 * a] = w[a].x();
-      u_old[3 * a + 1] = w[a].y();
-    }
-    element_terms(P1Triangle::of(mesh_, t), w, kp, terms);
-    const Matrix9 local = terms.time + terms.convection + terms.viscous + terms.coupling +
-                          terms.pressure_stabilisation + terms.supg_time + terms.supg_rest;
-    pattern_.add(matrix_, t, local);
-    const Vector9 b = (terms.time + terms.supg_time) * u_old;
     for (int a = 0; a < 3; ++a)
-      for (int c = 0; c < 3; ++c) rhs_[dof::index(tri[a], c)] += b[3 * a + c];
+      w[a] = Vector2(state_[dof::index(tri[a], dof::ux)], state_[dof::index(tri[a], dof::uy)]);
+    element_system(P1Triangle::of(mesh_, t), w, kp, local, b);
+    pattern_.add(matrix_, t, local);
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 2; ++c) rhs_[dof::index(tri[a], c)] += b[3 * a + c];
   }
 
   for (const auto& edge : mesh_.boundary_edges) {
@@ -177,18 +178,12 @@ void FluidSolver::assemble_system(double t_new, double inv_dt) {
 void FluidSolver::apply_dirichlet(double t_new) {
   const auto start = Clock::now();
   // Save the original Dirichlet rows (their residual is the reaction force), then replace
-  // each by an identity row.
-  dirichlet_rows_.clear();
-  const int* outer = matrix_.outerIndexPtr();
-  const int* inner = matrix_.innerIndexPtr();
+  // each by an identity row. The entries' positions are fixed with the pattern.
   double* values = matrix_.valuePtr();
-  for (int column = 0; column < matrix_.cols(); ++column)
-    for (int k = outer[column]; k < outer[column + 1]; ++k) {
-      const int row = inner[k];
-      if (!is_dirichlet_[row]) continue;
-      if (values[k] != 0.0) dirichlet_rows_.push_back({dirichlet_slot_[row], column, values[k]});
-      values[k] = (row == column) ? 1.0 : 0.0;
-    }
+  for (auto& entry : dirichlet_rows_) {
+    entry.value = values[entry.position];
+    values[entry.position] = entry.diagonal ? 1.0 : 0.0;
+  }
   for (int s = 0; s < static_cast<int>(dirichlet_.size()); ++s) {
     dirichlet_rhs_[s] = rhs_[dirichlet_[s].dof];
     rhs_[dirichlet_[s].dof] = dirichlet_value(dirichlet_[s], t_new);
@@ -239,27 +234,27 @@ bool FluidSolver::refactorises_at(long n) const {
 }
 
 void FluidSolver::check_finite_and_bounded(const Eigen::VectorXd& solution, double t_new) const {
+  const auto where = [&](int v) {
+    const Point& x = mesh_.vertices[v];
+    return " at vertex " + std::to_string(v) + " (" + to_text(x.x()) + ", " + to_text(x.y()) + ")";
+  };
   double max_speed = 0.0;
   int max_vertex = 0;
   for (int v = 0; v < mesh_.num_vertices(); ++v) {
     const double ux = solution[dof::index(v, dof::ux)], uy = solution[dof::index(v, dof::uy)];
-    const double p = solution[dof::index(v, dof::p)];
-    const Point& x = mesh_.vertices[v];
-    const std::string where = " at vertex " + std::to_string(v) + " (" + to_text(x.x()) + ", " + to_text(x.y()) + ")";
-    if (!std::isfinite(ux) || !std::isfinite(uy)) throw Divergence(t_new, steps_ + 1, "velocity is not finite" + where);
-    if (!std::isfinite(p)) throw Divergence(t_new, steps_ + 1, "pressure is not finite" + where);
+    if (!std::isfinite(ux) || !std::isfinite(uy)) throw Divergence(t_new, steps_ + 1, "velocity is not finite" + where(v));
+    if (!std::isfinite(solution[dof::index(v, dof::p)]))
+      throw Divergence(t_new, steps_ + 1, "pressure is not finite" + where(v));
     const double speed = std::hypot(ux, uy);
     if (speed > max_speed) {
       max_speed = speed;
       max_vertex = v;
     }
   }
-  if (max_speed > params_.blowup_velocity) {
-    const Point& x = mesh_.vertices[max_vertex];
+  if (max_speed > params_.blowup_velocity)
     throw Divergence(t_new, steps_ + 1,
-                     "max |u| = " + to_text(max_speed) + " cm/s at (" + to_text(x.x()) + ", " + to_text(x.y()) +
-                         ") exceeds the blow-up limit fluid.blowup_velocity = " + to_text(params_.blowup_velocity));
-  }
+                     "max |u| = " + to_text(max_speed) + " cm/s" + where(max_vertex) +
+                         " exceeds the blow-up limit fluid.blowup_velocity = " + to_text(params_.blowup_velocity));
 }
 
 const EnergyBudget& FluidSolver::accept(const Eigen::VectorXd& solution, double t_new, double constraint_power) {

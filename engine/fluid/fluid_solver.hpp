@@ -100,9 +100,11 @@ class FluidSolver {
     int dof;
     int boundary;  // index into boundaries_
   };
-  struct DirichletEntry {  // one entry of an original (unconstrained) Dirichlet row
+  struct DirichletEntry {  // one entry of a Dirichlet row in the pattern
+    int position;           // index into matrix_.valuePtr()
     int slot, column;       // slot: index into dirichlet_
-    double value;
+    bool diagonal;
+    double value;           // the assembled (unconstrained) value, saved before row replacement
   };
 
   void build_dirichlet_dofs();
@@ -124,7 +126,7 @@ class FluidSolver {
   std::vector<DirichletDof> dirichlet_;
   std::vector<char> is_dirichlet_;
   std::vector<int> dirichlet_slot_;             // dof -> index into dirichlet_, or -1
-  std::vector<DirichletEntry> dirichlet_rows_;  // saved before row replacement (reactions)
+  std::vector<DirichletEntry> dirichlet_rows_;  // reactions: r = A_original U - b_original
   Eigen::VectorXd dirichlet_rhs_;               // original b at dirichlet_ dofs
 
   Eigen::VectorXd state_;

@@ -1,7 +1,7 @@
 #pragma once
-// Element kernels of the semi-implicit P1/P1 Navier–Stokes step (SPEC §2): pure functions of
-// one triangle's geometry and the advecting velocity w = u^n at its vertices. Each term is kept
-// apart so the energy bookkeeping tests the very matrices the assembly sums (SPEC §3).
+// Element kernel of the semi-implicit P1/P1 Navier–Stokes step (SPEC §2): a pure function of
+// one triangle's geometry and the advecting velocity w = u^n at its vertices. The energy budget
+// (energy.cpp) evaluates the same terms pointwise, independently, so P_num checks this kernel.
 //
 // Local dof 3a + c: vertex a of the triangle, component c (0: u_x, 1: u_y, 2: p).
 // Momentum row (a, i) is tested with v = phi_a e_i, continuity row (a, p) with q = phi_a:
@@ -23,20 +23,17 @@ struct KernelParams {
   double pressure_stabilisation = 0.01;  // alpha of Brezzi–Pitkäranta
 };
 
-struct ElementTerms {
-  Matrix9 time;                    // rho/dt (u, v)                      (consistent mass)
-  Matrix9 convection;              // rho (w.grad u, v) + rho/2 (div w u, v)  (Temam, skew-symmetric)
-  Matrix9 viscous;                 // 2 eta (D u, D v) or eta (grad u, grad v)
-  Matrix9 coupling;                // -(p, div v) and (q, div u): U^T coupling U = 0 identically
-  Matrix9 pressure_stabilisation;  // alpha h_K^2/eta (grad p, grad q)
-  Matrix9 supg_time;               // tau (w.grad v, rho/dt u)
-  Matrix9 supg_rest;               // tau (w.grad v, rho w.grad u + grad p)
-  // Right-hand side from u^n: (time + supg_time) U^n.
-};
-
-// Fills `terms` for one triangle. w: advecting velocity at the three vertices.
-void element_terms(const P1Triangle& k, const std::array<Vector2, 3>& w, const KernelParams& params,
-                   ElementTerms& terms);
+// Local system of one triangle: matrix = time + convection + viscous + coupling + pressure
+// stabilisation + SUPG, right-hand side = what u^n contributes (time and SUPG time terms).
+//   time             rho/dt (u, v)                              (consistent mass)
+//   convection       rho (w.grad u, v) + rho/2 (div w u, v)     (Temam, skew-symmetric)
+//   viscous          2 eta (D u, D v) or eta (grad u, grad v)
+//   coupling         -(p, div v) + (q, div u)
+//   stabilisation    alpha h_K^2/eta (grad p, grad q)           (Brezzi–Pitkäranta)
+//   SUPG             tau (w.grad v, rho/dt (u - u^n) + rho w.grad u + grad p)
+// w: advecting velocity u^n at the three vertices (also the u^n of the time terms).
+void element_system(const P1Triangle& k, const std::array<Vector2, 3>& w, const KernelParams& params,
+                    Matrix9& matrix, Vector9& rhs);
 
 // SUPG parameter (Tezduyar): tau = ((2/dt)^2 + (2|w|/h_w)^2 + (4 nu/h_w^2)^2)^(-1/2), with the
 // element length along the flow h_w = 2|w| / sum_a |w.grad phi_a| (the diameter when w = 0).
