@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace engine {
 
@@ -54,6 +56,34 @@ class Divergence : public Error {
   }
   double time_;
   long step_;
+};
+
+// The fluid–structure coupling iterations of a step did not converge: names the time, the
+// tolerances and the residual history |r_0|, |r_1|, ... (SPEC: coupling acceleration).
+class CouplingError : public Error {
+ public:
+  CouplingError(double time, std::vector<double> residual_history, double relative_tolerance,
+                double absolute_tolerance)
+      : Error(describe(time, residual_history, relative_tolerance, absolute_tolerance)),
+        time_(time),
+        residual_history_(std::move(residual_history)) {}
+  double time() const { return time_; }
+  const std::vector<double>& residual_history() const { return residual_history_; }
+
+ private:
+  static std::string describe(double time, const std::vector<double>& history, double relative_tolerance,
+                              double absolute_tolerance) {
+    std::ostringstream os;
+    os.precision(6);
+    os << "coupling did not converge at t = " << time << " in " << history.size()
+       << " iterations (test |r| <= " << relative_tolerance << " |omega| + " << absolute_tolerance
+       << "); residuals:";
+    os.precision(3);
+    for (const double residual : history) os << ' ' << residual;
+    return os.str();
+  }
+  double time_;
+  std::vector<double> residual_history_;
 };
 
 // Formats a double for error messages with enough digits to be recognised.

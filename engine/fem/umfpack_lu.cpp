@@ -2,6 +2,7 @@
 
 #include <umfpack.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 
@@ -25,9 +26,17 @@ UmfpackLu::~UmfpackLu() {
   if (symbolic_) umfpack_di_free_symbolic(&symbolic_);
 }
 
+bool UmfpackLu::symbolic_matches(const SparseMatrix& a) const {
+  if (!symbolic_ || a.rows() != factorised_.rows() || a.nonZeros() != factorised_.nonZeros()) return false;
+  return std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.cols() + 1, factorised_.outerIndexPtr()) &&
+         std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), factorised_.innerIndexPtr());
+}
+
 void UmfpackLu::factorise(const SparseMatrix& a) {
   double info[UMFPACK_INFO];
+  if (symbolic_ && !symbolic_matches(a)) umfpack_di_free_symbolic(&symbolic_);
   if (!symbolic_) {
+    ++symbolic_analyses_;
     const int status = umfpack_di_symbolic(static_cast<int>(a.rows()), static_cast<int>(a.cols()), a.outerIndexPtr(),
                                            a.innerIndexPtr(), a.valuePtr(), &symbolic_, control_, info);
     if (status != UMFPACK_OK)
@@ -35,16 +44,17 @@ void UmfpackLu::factorise(const SparseMatrix& a) {
                               std::to_string(a.rows()) + " unknowns");
   }
   if (numeric_) umfpack_di_free_numeric(&numeric_);
+  factorised_ = a;
   const int status =
       umfpack_di_numeric(a.outerIndexPtr(), a.innerIndexPtr(), a.valuePtr(), symbolic_, &numeric_, control_, info);
   if (status != UMFPACK_OK) {
     if (numeric_) umfpack_di_free_numeric(&numeric_);
     numeric_ = nullptr;
+    factorised_ = SparseMatrix();
     throw LinearSolverError(status == UMFPACK_WARNING_singular_matrix
                                 ? "UMFPACK: the fluid matrix is singular (do the boundary conditions fix the velocity?)"
                                 : "UMFPACK numeric factorisation failed (status " + std::to_string(status) + ")");
   }
-  pattern_ = &a;
 }
 
 void UmfpackLu::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
@@ -52,10 +62,10 @@ void UmfpackLu::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
   x.resize(b.size());
   double control[UMFPACK_CONTROL];
   std::copy(control_, control_ + UMFPACK_CONTROL, control);
-  control[UMFPACK_IRSTEP] = 0;  // no refinement: the arrays of pattern_ may hold a newer matrix
+  control[UMFPACK_IRSTEP] = 0;  // plain LU solve: exact for factorised_, a preconditioner otherwise
   double info[UMFPACK_INFO];
-  const int status = umfpack_di_solve(UMFPACK_A, pattern_->outerIndexPtr(), pattern_->innerIndexPtr(),
-                                      pattern_->valuePtr(), x.data(), b.data(), numeric_, control, info);
+  const int status = umfpack_di_solve(UMFPACK_A, factorised_.outerIndexPtr(), factorised_.innerIndexPtr(),
+                                      factorised_.valuePtr(), x.data(), b.data(), numeric_, control, info);
   if (status != UMFPACK_OK) throw LinearSolverError("UMFPACK solve failed (status " + std::to_string(status) + ")");
 }
 

@@ -1,6 +1,8 @@
 #pragma once
-// Thin owner of an UMFPACK LU factorisation of a matrix with a fixed pattern: the symbolic
-// analysis is done once and reused by every numeric factorisation (the pattern never changes).
+// Thin owner of an UMFPACK LU factorisation. The symbolic analysis is reused by every numeric
+// factorisation of a matrix with the same pattern (the fluid's never changes) and redone when
+// the pattern changes (the augmented system of a moving surface). The factorised matrix is kept,
+// so the factors stay usable as a preconditioner after the caller's matrix has changed.
 #include <Eigen/Core>
 
 #include "engine/fem/block_pattern.hpp"
@@ -14,19 +16,24 @@ class UmfpackLu {
   UmfpackLu(const UmfpackLu&) = delete;
   UmfpackLu& operator=(const UmfpackLu&) = delete;
 
-  // Numeric factorisation of `matrix` (symbolic analysis on the first call). Throws
+  // Numeric factorisation of `matrix` (symbolic analysis on the first call and whenever the
+  // pattern differs from the last one). Throws
   // LinearSolverError (singular matrix, out of memory) with UMFPACK's status.
   void factorise(const SparseMatrix& matrix);
   // x = (LU)^{-1} b with the last factorisation, without iterative refinement, so it is an exact
   // solve for the factorised matrix and a preconditioner for a later one.
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
   bool factorised() const { return numeric_ != nullptr; }
+  long symbolic_analyses() const { return symbolic_analyses_; }
+  Eigen::Index size() const { return factorised_.rows(); }
 
  private:
-  const SparseMatrix* pattern_ = nullptr;  // the matrix whose arrays the factorisation read
+  SparseMatrix factorised_;  // copy of the matrix the factors belong to
+  bool symbolic_matches(const SparseMatrix& matrix) const;
   void* symbolic_ = nullptr;
   void* numeric_ = nullptr;
   double control_[20];  // UMFPACK_CONTROL
+  long symbolic_analyses_ = 0;
 };
 
 }  // namespace engine

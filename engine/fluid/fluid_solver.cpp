@@ -199,6 +199,13 @@ void FluidSolver::assemble(double t_new, double dt) {
   factorisation_is_current_ = false;
 }
 
+void FluidSolver::assemble_steady() {
+  assemble_system(time_, 0.0);
+  apply_dirichlet(time_);
+  assembled_inv_dt_ = 0.0;
+  factorisation_is_current_ = false;
+}
+
 void FluidSolver::factorise() {
   const auto start = Clock::now();
   lu_.factorise(matrix_);
@@ -283,10 +290,14 @@ SteadyResult FluidSolver::solve_steady(const SteadyParams& params) {
   const bool linear = !params_.convection && inv_dt == 0.0;
   SteadyResult result;
   for (result.iterations = 1; result.iterations <= params.max_iterations; ++result.iterations) {
-    assemble_system(time_, inv_dt);
-    apply_dirichlet(time_);
-    assembled_inv_dt_ = inv_dt;
-    factorisation_is_current_ = false;
+    if (inv_dt > 0.0) {
+      assemble_system(time_, inv_dt);
+      apply_dirichlet(time_);
+      assembled_inv_dt_ = inv_dt;
+      factorisation_is_current_ = false;
+    } else {
+      assemble_steady();
+    }
     factorise();
     const Eigen::VectorXd solution = solve(rhs_);
     double change = 0.0, size = 0.0;

@@ -65,6 +65,9 @@ class FluidSolver {
   // --- The pieces of a step, for constrained solves (embedded surfaces) ---
   // A(u^n) and b for the step to t_new (Dirichlet rows replaced by identity rows).
   void assemble(double t_new, double dt);
+  // A(u) and b of a steady problem at time(): no time derivative, convection (if on) advected by
+  // the current state (one Picard iterate). Follow with a solve and accept(x, time()).
+  void assemble_steady();
   // LU factorisation of the assembled matrix.
   void factorise();
   // x = A^{-1} rhs for the assembled matrix: a direct solve when the factorisation is of this

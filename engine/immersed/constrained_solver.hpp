@@ -1,0 +1,62 @@
+#pragma once
+// The fluid step with the kinematic constraint of an embedded surface (SPEC §2):
+//   [ A   K~^T ] [ U ]   [ b   ]
+//   [ K   0    ] [ λ ] = [ U_Σ ]
+// A, b: the fluid's assembled step (Dirichlet rows identity); K: interpolation at the surface
+// points; K~^T: K^T without the Dirichlet rows (their equations are replaced). The fluid receives
+// the force -λ_i at x_i, so λ_i is the load of the fluid on the surface (F = Λ, SPEC §2).
+//
+// Linear algebra (docs/numerics.md): the augmented matrix is factorised by UMFPACK when asked
+// (refactorise = true), when no factorisation exists, or when GMRES fails; otherwise GMRES
+// preconditioned with the last factorisation solves it. The surface moves by a fraction of a mesh
+// size per step and K depends continuously on the points, so a factorisation from an earlier
+// coupling iteration or step stays an excellent preconditioner.
+#include <Eigen/Core>
+
+#include "engine/fem/umfpack_lu.hpp"
+#include "engine/fluid/fluid_solver.hpp"
+#include "engine/immersed/surface_interpolation.hpp"
+
+namespace engine {
+
+struct ConstrainedSolution {
+  Eigen::VectorXd state;        // fluid (u_x, u_y, p) per vertex
+  Eigen::VectorXd multipliers;  // (λ_x, λ_y) per surface point [dyn/cm]
+  double constraint_power = 0;  // λ . (K~ U): the power the fluid gives the surface, as the
+                                // momentum equation tested with u contains it
+};
+
+struct ConstrainedSolverCounts {
+  long factorisations = 0;
+  long symbolic_analyses = 0;
+  long krylov_solves = 0;
+  long krylov_iterations = 0;
+  long krylov_fallbacks = 0;
+};
+
+class ConstrainedSolver {
+ public:
+  explicit ConstrainedSolver(const LinearSolverParams& params = {}) : params_(params) {}
+
+  // Solves the augmented system for the fluid's current assembly.
+  ConstrainedSolution solve(const FluidSolver& fluid, const SurfaceInterpolation& k,
+                            const Eigen::VectorXd& surface_velocity, bool refactorise);
+
+  const ConstrainedSolverCounts& counts() const;
+
+ private:
+  void build(const FluidSolver& fluid, const SurfaceInterpolation& k);
+  LinearSolverParams params_;
+  SparseMatrix augmented_;
+  UmfpackLu lu_;
+  mutable ConstrainedSolverCounts counts_;
+};
+
+// Total force sum_i λ_i and the counter-clockwise moment sum_i (x_i - C) x λ_i about C.
+struct SurfaceLoad {
+  Vector2 force = Vector2::Zero();
+  double moment = 0.0;
+};
+SurfaceLoad surface_load(const SurfaceInterpolation& k, const Eigen::VectorXd& multipliers, const Point& centre);
+
+}  // namespace engine

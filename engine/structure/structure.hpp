@@ -1,0 +1,67 @@
+#pragma once
+// The structure side of the fluid–structure coupling (SPEC: structure, stops, energy), seen by the
+// coupling loop only through its interface unknowns (the rigid leaflet: ω) and by the fluid only
+// through the surface geometry and the surface velocity u_Σ(x).
+#include <Eigen/Core>
+#include <vector>
+
+#include "engine/mesh/mesh.hpp"  // engine::Point
+
+namespace engine {
+
+using Vector2 = Eigen::Vector2d;
+
+// The fluid load on the structure, per unit depth.
+struct StructureLoad {
+  double moment = 0.0;               // counter-clockwise z-moment about the hinge [dyn cm/cm]
+  Vector2 force = Vector2::Zero();   // resultant force [dyn/cm] (a hinged rigid leaflet ignores it)
+};
+
+// Where a stop-limited coordinate sits. block_stop: the opening stop (rigid leaflet θ = θ_block);
+// max_stop: the closing stop (θ = θ_max).
+enum class Contact { none, block_stop, max_stop };
+
+// A state of the structure at one time: the committed state, the trial answer to a load, or the
+// kinematic state the fluid sees for a coupling iterate. Plain data, copyable (checkpoints).
+struct StructureState {
+  double time = 0.0;                 // [s]
+  Eigen::VectorXd positions;         // generalised coordinates (rigid leaflet: θ [rad], clockwise)
+  Eigen::VectorXd velocities;        // the interface unknowns (rigid leaflet: ω [rad/s], counter-clockwise)
+  std::vector<Contact> contacts;     // one per stop-limited coordinate
+  // Of the step that produced this state (zero for initial and kinematic states). They close the
+  // structure energy identity load_power = (E_s^{n+1} - E_s^n)/δt + dissipation + clamp_energy_loss/δt.
+  double clamp_energy_loss = 0.0;    // kinetic energy removed by the stops [erg/cm]
+  double dissipation = 0.0;          // numerical dissipation D_struct of the time scheme [erg/(cm s)]
+  double load_power = 0.0;           // P_valve = ω M, ω of the unclamped update [erg/(cm s)]
+};
+
+class Structure {
+ public:
+  virtual ~Structure() = default;
+
+  // Number of interface unknowns (1 for a rigid rotation: ω).
+  virtual int interface_size() const = 0;
+  // False when the motion is imposed (fixed, prescribed): trial() ignores the load, so one fluid
+  // solve with the trial's kinematics is the coupled answer and no iterations are needed.
+  virtual bool responds_to_load() const = 0;
+
+  // The committed state at the end of the last accepted step.
+  virtual const StructureState& state() const = 0;
+  // The state at t_new that the fluid sees for the coupling iterate `interface_values` (positions
+  // by the structure's time scheme from the committed state, stops enforced). Pure.
+  virtual StructureState kinematic_state(const Eigen::VectorXd& interface_values, double t_new, double dt) const = 0;
+  // The structure's answer at t_new = state().time + dt to `load`, from the committed state, without
+  // committing. Pure: a function of (committed state, load, dt) only.
+  virtual StructureState trial(const StructureLoad& load, double t_new, double dt) const = 0;
+  // Accepts a state returned by trial() as the new committed state (the step is over).
+  virtual void commit(const StructureState& trial) = 0;
+
+  // Kinetic energy E_s of a state [erg/cm].
+  virtual double kinetic_energy(const StructureState& state) const = 0;
+  // Velocity u_Σ(x) of the surface point x in `state` [cm/s].
+  virtual Vector2 surface_velocity(const StructureState& state, const Point& x) const = 0;
+  // The surface in `state` as a polyline (the rigid leaflet: hinge, tip).
+  virtual std::vector<Point> surface(const StructureState& state) const = 0;
+};
+
+}  // namespace engine
