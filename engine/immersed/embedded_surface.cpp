@@ -21,7 +21,8 @@ double local_size(const Point& x, const Mesh& mesh, const PointLocator& locator)
   if (!found)
     throw InvalidInput("embedded surface point", "(" + to_text(x.x()) + ", " + to_text(x.y()) + ")",
                        "lies outside the mesh");
-  return mesh.diameter(found->triangle);
+  // The size of a structured cell: sqrt(2 area) (h for a right triangle with legs h).
+  return std::sqrt(2.0 * mesh.area(found->triangle));
 }
 
 }  // namespace

@@ -21,8 +21,8 @@ struct SurfaceSampling {
 
 // Samples N points with N = max(2, round(length / (spacing_factor * local_h))): spacing about
 // spacing_factor local mesh sizes (default 1.5: about 1 h gave oscillating multipliers and once
-// a singular system, SPEC §2 "What to expect"). local_h is the mean diameter of the triangles
-// holding the polyline's vertices and midpoints. Throws InvalidInput if the polyline leaves the mesh.
+// a singular system, SPEC §2 "What to expect"). local_h is the mean of sqrt(2 area) (the cell size
+// of a structured mesh) of the triangles holding the polyline's vertices and midpoints. Throws InvalidInput if the polyline leaves the mesh.
 SurfaceSampling sample_surface(const std::vector<Point>& polyline, bool closed, const Mesh& mesh,
                                const PointLocator& locator, double spacing_factor = 1.5);
 

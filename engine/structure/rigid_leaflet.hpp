@@ -2,6 +2,7 @@
 // The rigid leaflet of SPEC: a segment of length L hinged at C on the wall, tip = C + L (cos θ, −sin θ).
 // θ is clockwise (90° = perpendicular to the wall, most closed; smaller θ = open), ω = −θ̇ is
 // counter-clockwise, and positive moments M open the valve (ω grows, θ decreases).
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -41,7 +42,7 @@ struct ContactInterval {
   double begin = 0.0;                                    // [s]
   double end = std::numeric_limits<double>::quiet_NaN(); // [s]; NaN while the contact lasts
   double energy_loss = 0.0;                              // J ω²/2 removed by the clamp [erg/cm]
-  bool ongoing() const { return end != end; }
+  bool ongoing() const { return std::isnan(end); }
 };
 
 class RigidLeaflet final : public Structure {

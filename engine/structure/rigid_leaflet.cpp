@@ -1,0 +1,207 @@
+#include "engine/structure/rigid_leaflet.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <utility>
+
+#include "engine/common/errors.hpp"
+
+namespace engine {
+
+namespace {
+
+constexpr double radians_per_degree = std::numbers::pi / 180.0;
+
+// Step of the central difference that turns a prescribed θ(t) into ω = −θ̇ [s]: relative to
+// max(1 s, |t|), 1e-6 balances truncation (h² θ'''/6 ~ 1e-11 rad/s for a 1 Hz motion) against
+// round-off (ε θ / h ~ 1e-10 rad/s).
+double derivative_step(double t) { return 1e-6 * std::max(1.0, std::abs(t)); }
+
+void require_finite_positive(double value, const std::string& name) {
+  require(std::isfinite(value) && value > 0.0, name, value, "must be positive and finite");
+}
+
+}  // namespace
+
+void validate(const RigidLeafletParams& params) {
+  if (!params.hinge.allFinite())
+    throw InvalidInput("valve.hinge", "(" + to_text(params.hinge.x()) + ", " + to_text(params.hinge.y()) + ")",
+                       "must be finite");
+  require_finite_positive(params.length, "valve.length");
+  require_finite_positive(params.inertia, "valve.inertia");
+  require(std::isfinite(params.initial_time), "valve.initial_time", params.initial_time, "must be finite");
+  switch (params.mode) {
+    case MotionMode::free: {
+      require(params.max_deg > 0.0 && params.max_deg <= 90.0, "valve.max_deg", params.max_deg,
+              "must lie in (0, 90]");
+      require(params.block_deg > 0.0 && params.block_deg < params.max_deg, "valve.block_deg", params.block_deg,
+              "must lie in (0, " + to_text(params.max_deg) + ")");
+      require(params.theta0_deg >= params.block_deg && params.theta0_deg <= params.max_deg, "valve.theta0_deg",
+              params.theta0_deg,
+              "must lie within the stops [" + to_text(params.block_deg) + ", " + to_text(params.max_deg) + "]");
+      require(std::isfinite(params.omega0), "valve.omega0", params.omega0, "must be finite");
+      // At a stop, ω0 may not point into it (ω > 0 closes on θ_block, ω < 0 on θ_max).
+      require(!(params.theta0_deg == params.block_deg && params.omega0 > 0.0), "valve.omega0", params.omega0,
+              "points into the stop at valve.theta0_deg = valve.block_deg = " + to_text(params.block_deg));
+      require(!(params.theta0_deg == params.max_deg && params.omega0 < 0.0), "valve.omega0", params.omega0,
+              "points into the stop at valve.theta0_deg = valve.max_deg = " + to_text(params.max_deg));
+      break;
+    }
+    case MotionMode::fixed:
+      require(params.fixed_theta_deg > 0.0 && params.fixed_theta_deg <= 90.0, "valve.fixed_theta_deg",
+              params.fixed_theta_deg, "must lie in (0, 90]");
+      break;
+    case MotionMode::prescribed:
+      if (!params.prescribed_theta_deg)
+        throw InvalidInput("valve.prescribed_theta_deg", "empty", "a function theta(t) is needed in prescribed mode");
+      break;
+  }
+}
+
+RigidLeaflet::RigidLeaflet(RigidLeafletParams params)
+    : params_(std::move(params)),
+      theta_block_(params_.block_deg * radians_per_degree),
+      theta_max_(params_.max_deg * radians_per_degree) {
+  validate(params_);
+  const double t0 = params_.initial_time;
+  switch (params_.mode) {
+    case MotionMode::free: {
+      const double theta0 = params_.theta0_deg * radians_per_degree;
+      // Starting at rest on a stop is a contact (the first step keeps it while M pushes into it).
+      Contact contact = Contact::none;
+      if (params_.omega0 == 0.0 && params_.theta0_deg == params_.block_deg) contact = Contact::block_stop;
+      if (params_.omega0 == 0.0 && params_.theta0_deg == params_.max_deg) contact = Contact::max_stop;
+      state_ = make_state(t0, theta0, params_.omega0, contact);
+      if (contact != Contact::none) contact_intervals_.push_back({contact, t0});
+      break;
+    }
+    case MotionMode::fixed:
+      state_ = make_state(t0, params_.fixed_theta_deg * radians_per_degree, 0.0, Contact::none);
+      break;
+    case MotionMode::prescribed:
+      state_ = prescribed_state(t0);
+      break;
+  }
+}
+
+StructureState RigidLeaflet::make_state(double time, double theta, double omega, Contact contact) const {
+  StructureState state;
+  state.time = time;
+  state.positions = Eigen::VectorXd::Constant(1, theta);
+  state.velocities = Eigen::VectorXd::Constant(1, omega);
+  state.contacts = {contact};
+  return state;
+}
+
+StructureState RigidLeaflet::prescribed_state(double time) const {
+  const auto& theta_deg = params_.prescribed_theta_deg;
+  const double value = theta_deg(time);
+  require(value > 0.0 && value <= 90.0, "valve.prescribed_theta_deg", value,
+          "must lie in (0, 90] (at t = " + to_text(time) + ")");
+  // ω = −dθ/dt at `time` by a central difference of the prescribed function: robust, unlike
+  // inverting the mid-point relation, which makes ω oscillate step to step.
+  const double h = derivative_step(time);
+  const double rate_deg = (theta_deg(time + h) - theta_deg(time - h)) / (2.0 * h);
+  require(std::isfinite(rate_deg), "valve.prescribed_theta_deg", rate_deg,
+          "derivative must be finite (at t = " + to_text(time) + ")");
+  return make_state(time, value * radians_per_degree, -rate_deg * radians_per_degree, Contact::none);
+}
+
+StructureState RigidLeaflet::clamped(double time, double theta, double omega) const {
+  if (theta <= theta_block_) return make_state(time, theta_block_, 0.0, Contact::block_stop);
+  if (theta >= theta_max_) return make_state(time, theta_max_, 0.0, Contact::max_stop);
+  return make_state(time, theta, omega, Contact::none);
+}
+
+StructureState RigidLeaflet::free_trial(double moment, double t_new, double dt) const {
+  const double theta_n = theta(state_);
+  const double omega_n = omega(state_);
+  const Contact contact_n = contact(state_);
+  // In contact, a moment that still pushes into the stop (or vanishes) keeps the leaflet there;
+  // otherwise it is released: integrated from θ = bound, ω = 0 (the committed state).
+  if ((contact_n == Contact::block_stop && moment >= 0.0) || (contact_n == Contact::max_stop && moment <= 0.0))
+    return make_state(t_new, theta_n, 0.0, contact_n);
+
+  const double inertia = params_.inertia;
+  // Mid-point scheme: J (ω^{n+1} − ω^n)/δt = M^{n+1}, (θ^{n+1} − θ^n)/δt = −(ω^{n+1} + ω^n)/2.
+  const double omega_new = omega_n + dt * moment / inertia;
+  const double theta_new = theta_n - 0.5 * dt * (omega_new + omega_n);
+  StructureState state = clamped(t_new, theta_new, omega_new);
+  // ω^{n+1} M = (E_s^{n+1} − E_s^n)/δt + D_struct, D_struct = J (ω^{n+1} − ω^n)²/(2δt), with the
+  // unclamped ω^{n+1}; a clamp then removes its kinetic energy J ω²/2.
+  state.dissipation = inertia * (omega_new - omega_n) * (omega_new - omega_n) / (2.0 * dt);
+  state.load_power = omega_new * moment;
+  if (contact(state) != Contact::none) state.clamp_energy_loss = 0.5 * inertia * omega_new * omega_new;
+  return state;
+}
+
+StructureState RigidLeaflet::trial(const StructureLoad& load, double t_new, double dt) const {
+  require(std::isfinite(dt) && dt > 0.0, "dt", dt, "must be positive and finite");
+  require(std::isfinite(t_new), "t_new", t_new, "must be finite");
+  switch (params_.mode) {
+    case MotionMode::free:
+      require(std::isfinite(load.moment), "structure load.moment", load.moment, "must be finite");
+      return free_trial(load.moment, t_new, dt);
+    case MotionMode::fixed: {
+      StructureState state = state_;
+      state.time = t_new;
+      return state;
+    }
+    case MotionMode::prescribed: {
+      StructureState state = prescribed_state(t_new);
+      state.load_power = omega(state) * load.moment;
+      return state;
+    }
+  }
+  return state_;  // unreachable: every mode is handled above
+}
+
+StructureState RigidLeaflet::kinematic_state(const Eigen::VectorXd& interface_values, double t_new,
+                                             double dt) const {
+  require(interface_values.size() == 1, "valve interface_values.size()", static_cast<double>(interface_values.size()),
+          "must be 1 (omega)");
+  if (params_.mode != MotionMode::free) return trial(StructureLoad{}, t_new, dt);
+  require(std::isfinite(dt) && dt > 0.0, "dt", dt, "must be positive and finite");
+  const double omega_k = interface_values[0];
+  require(std::isfinite(omega_k), "valve interface omega", omega_k, "must be finite");
+  // θ^{n+1} from the mid-point relation with ω^{n+1} = ω_k, held within the stops.
+  return clamped(t_new, theta(state_) - 0.5 * dt * (omega_k + omega(state_)), omega_k);
+}
+
+void RigidLeaflet::commit(const StructureState& trial) {
+  require(trial.positions.size() == 1 && trial.velocities.size() == 1 && trial.contacts.size() == 1,
+          "valve committed state size", static_cast<double>(trial.positions.size()),
+          "must be 1 (a state returned by RigidLeaflet::trial)");
+  const Contact before = contact(state_);
+  const Contact after = contact(trial);
+  if (before != after) {
+    if (before != Contact::none) contact_intervals_.back().end = trial.time;
+    if (after != Contact::none) contact_intervals_.push_back({after, trial.time});
+  }
+  if (after != Contact::none) contact_intervals_.back().energy_loss += trial.clamp_energy_loss;
+  total_clamp_energy_loss_ += trial.clamp_energy_loss;
+  state_ = trial;
+}
+
+double RigidLeaflet::kinetic_energy(const StructureState& state) const {
+  return 0.5 * params_.inertia * omega(state) * omega(state);
+}
+
+Point RigidLeaflet::tip(const StructureState& state) const {
+  const double angle = theta(state);
+  return params_.hinge + params_.length * Point(std::cos(angle), -std::sin(angle));
+}
+
+Vector2 RigidLeaflet::surface_velocity(const StructureState& state, const Point& x) const {
+  // u_Σ(x) = ω e_z × (x − C), e_z × d = (−d_y, d_x).
+  const Vector2 arm = x - params_.hinge;
+  return omega(state) * Vector2(-arm.y(), arm.x());
+}
+
+std::vector<Point> RigidLeaflet::surface(const StructureState& state) const { return {params_.hinge, tip(state)}; }
+
+double RigidLeaflet::theta_deg(const StructureState& state) { return theta(state) / radians_per_degree; }
+
+}  // namespace engine
