@@ -63,31 +63,37 @@ void ConstrainedSolver::build(const FluidSolver& fluid, const SurfaceInterpolati
   outer[n + m] = position;
 }
 
-ConstrainedSolution ConstrainedSolver::solve(const FluidSolver& fluid, const SurfaceInterpolation& k,
-                                             const Eigen::VectorXd& surface_velocity, bool refactorise) {
+void ConstrainedSolver::prepare(const FluidSolver& fluid, const SurfaceInterpolation& k, bool refactorise) {
   build(fluid, k);
-  const int n = static_cast<int>(fluid.matrix().rows());
-  Eigen::VectorXd rhs(augmented_.rows());
-  rhs.head(n) = fluid.rhs();
-  rhs.tail(2 * k.size()) = surface_velocity;
+  factorisation_is_current_ = false;
+  if (refactorise || !lu_.factorised() || lu_.size() != augmented_.rows()) {
+    lu_.factorise(augmented_);
+    ++counts_.factorisations;
+    factorisation_is_current_ = true;
+  }
+}
 
+Eigen::VectorXd ConstrainedSolver::solve_augmented(const Eigen::VectorXd& rhs) {
   Eigen::VectorXd x;
-  bool solved = false;
-  if (!refactorise && lu_.factorised() && lu_.size() == augmented_.rows()) {
+  if (!factorisation_is_current_) {
     const KrylovResult r =
         gmres(augmented_, rhs, x, [this](const Eigen::VectorXd& v, Eigen::VectorXd& z) { lu_.solve(v, z); },
               params_.krylov_tolerance, params_.max_krylov_iterations);
     ++counts_.krylov_solves;
     counts_.krylov_iterations += r.iterations;
-    solved = r.converged;
-    if (!solved) ++counts_.krylov_fallbacks;
-  }
-  if (!solved) {
+    if (r.converged) return x;
+    ++counts_.krylov_fallbacks;
     lu_.factorise(augmented_);
     ++counts_.factorisations;
-    lu_.solve(rhs, x);
+    factorisation_is_current_ = true;
   }
+  lu_.solve(rhs, x);
+  return x;
+}
 
+ConstrainedSolution ConstrainedSolver::split(const FluidSolver& fluid, const SurfaceInterpolation& k,
+                                             const Eigen::VectorXd& x) const {
+  const int n = static_cast<int>(fluid.matrix().rows());
   ConstrainedSolution s;
   s.state = x.head(n);
   s.multipliers = x.tail(2 * k.size());
@@ -103,6 +109,16 @@ ConstrainedSolution ConstrainedSolver::solve(const FluidSolver& fluid, const Sur
       s.constraint_power += s.multipliers[SurfaceInterpolation::row(i, c)] * value;
     }
   return s;
+}
+
+ConstrainedSolution ConstrainedSolver::solve(const FluidSolver& fluid, const SurfaceInterpolation& k,
+                                             const Eigen::VectorXd& surface_velocity, bool refactorise) {
+  prepare(fluid, k, refactorise);
+  const int n = static_cast<int>(fluid.matrix().rows());
+  Eigen::VectorXd rhs(augmented_.rows());
+  rhs.head(n) = fluid.rhs();
+  rhs.tail(2 * k.size()) = surface_velocity;
+  return split(fluid, k, solve_augmented(rhs));
 }
 
 const ConstrainedSolverCounts& ConstrainedSolver::counts() const {

@@ -42,6 +42,12 @@ class ConstrainedSolver {
   ConstrainedSolution solve(const FluidSolver& fluid, const SurfaceInterpolation& k,
                             const Eigen::VectorXd& surface_velocity, bool refactorise);
 
+  // The same in pieces, for several right-hand sides on one geometry: build the augmented matrix
+  // (and factorise it if asked or needed), solve for [b; U_Σ] stacked, split the solution.
+  void prepare(const FluidSolver& fluid, const SurfaceInterpolation& k, bool refactorise);
+  Eigen::VectorXd solve_augmented(const Eigen::VectorXd& rhs);
+  ConstrainedSolution split(const FluidSolver& fluid, const SurfaceInterpolation& k, const Eigen::VectorXd& x) const;
+
   const ConstrainedSolverCounts& counts() const;
 
  private:
@@ -49,6 +55,7 @@ class ConstrainedSolver {
   LinearSolverParams params_;
   SparseMatrix augmented_;
   UmfpackLu lu_;
+  bool factorisation_is_current_ = false;
   mutable ConstrainedSolverCounts counts_;
 };
 

@@ -168,8 +168,10 @@ TEST(FixedPointCoupling, BadParametersAreRejectedByName) {
 // A rigid leaflet (J) in a model fluid that only adds inertia I_a = 3 J: M(ω_k) = M_ext −
 // I_a (ω_k − ω^n)/δt, so ω̃ = a ω_k + ... with a = −3. The coupled answer is the monolithic leaflet
 // of inertia J + I_a: trajectories agree to 1e-9 (coupling tolerance 1e-11 over 100 steps) until
-// the stop, Aitken needs 3 evaluations on the first step and 2 afterwards (μ reused, exact), and
-// the coupled leaflet then reaches and keeps the block stop with every step converged.
+// the stop. Step 1 starts on the 90° stop: its second iterate meets a closing added-mass reaction,
+// stays clamped (a contact change, so a reset) and μ is not learned; step 2 learns the exact
+// μ = 1/4 in 3 evaluations, later steps reuse it and need 2. The coupled leaflet then reaches and
+// keeps the block stop with every step converged.
 TEST(FixedPointCoupling, RigidLeafletWithAddedMassMatchesTheMonolithicLeaflet) {
   RigidLeafletParams params;
   params.block_deg = 45.0;
@@ -209,7 +211,7 @@ TEST(FixedPointCoupling, RigidLeafletWithAddedMassMatchesTheMonolithicLeaflet) {
     monolithic.commit(monolithic.trial(StructureLoad{external_moment}, t_new, dt));
 
     if (RigidLeaflet::contact(monolithic.state()) == Contact::none) {
-      EXPECT_EQ(result.iterations, n == 1 ? 3 : 2) << "step " << n << " " << ::testing::PrintToString(result.residual_history) << " mu " << aitken->relaxation();
+      EXPECT_EQ(result.iterations, n <= 2 ? 3 : 2) << "step " << n;
       EXPECT_NEAR(RigidLeaflet::theta(coupled.state()), RigidLeaflet::theta(monolithic.state()), 1e-9) << "step " << n;
       EXPECT_NEAR(RigidLeaflet::omega(coupled.state()), RigidLeaflet::omega(monolithic.state()), 1e-9) << "step " << n;
     }

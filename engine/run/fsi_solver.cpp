@@ -1,0 +1,137 @@
+#include "engine/run/fsi_solver.hpp"
+
+#include <cmath>
+
+namespace engine {
+
+FsiSolver::FsiSolver(FluidSolver& fluid, Structure& structure, const FsiParams& params)
+    : fluid_(fluid), structure_(structure), params_(params), locator_(fluid.mesh()),
+      constrained_(fluid.params().linear_solver) {
+  validate(params_.coupling);
+  relaxation_ = make_relaxation(params_.coupling);
+  sampling_ = sample_surface(structure_.surface(structure_.state()), params_.closed_surface, fluid_.mesh(), locator_,
+                             params_.spacing_factor);
+  interpolation_ = place_surface(structure_.state());
+  report_.multiplier_conditioning = check_multiplier_conditioning(interpolation_, fluid_.is_dirichlet());
+  multipliers_ = Eigen::VectorXd::Zero(2 * interpolation_.size());
+  previous_velocities_ = structure_.state().velocities;
+}
+
+SurfaceInterpolation FsiSolver::place_surface(const StructureState& kinematics) {
+  return interpolate_at(place_points(structure_.surface(kinematics), sampling_), fluid_.mesh(), locator_);
+}
+
+Eigen::VectorXd FsiSolver::surface_velocity(const StructureState& kinematics, const SurfaceInterpolation& k) const {
+  Eigen::VectorXd u(2 * k.size());
+  for (int i = 0; i < k.size(); ++i) u.segment<2>(2 * i) = structure_.surface_velocity(kinematics, k.points[i]);
+  return u;
+}
+
+StructureLoad FsiSolver::load_of(const SurfaceInterpolation& k, const Eigen::VectorXd& multipliers) const {
+  const SurfaceLoad s = surface_load(k, multipliers, params_.moment_centre);
+  StructureLoad load;
+  load.moment = s.moment;
+  load.force = s.force;
+  return load;
+}
+
+FsiSolver::Evaluation FsiSolver::evaluate(const Eigen::VectorXd& omega, double t_new, double dt, bool refactorise) {
+  Evaluation e;
+  const StructureState kinematics = structure_.kinematic_state(omega, t_new, dt);
+  e.interpolation = place_surface(kinematics);
+  e.fluid = constrained_.solve(fluid_, e.interpolation, surface_velocity(kinematics, e.interpolation), refactorise);
+  e.load = load_of(e.interpolation, e.fluid.multipliers);
+  e.trial = structure_.trial(e.load, t_new, dt);
+  return e;
+}
+
+void FsiSolver::accept(const Evaluation& e, double t_new) {
+  report_.multiplier_conditioning = check_multiplier_conditioning(e.interpolation, fluid_.is_dirichlet());
+  fluid_.accept(e.fluid.state, t_new, e.fluid.constraint_power);
+  previous_velocities_ = structure_.state().velocities;
+  structure_.commit(e.trial);
+  interpolation_ = e.interpolation;
+  multipliers_ = e.fluid.multipliers;
+  report_.load = e.load;
+  report_.surface_power = e.fluid.constraint_power;
+}
+
+void FsiSolver::step_implicit(double t_new, double dt, bool refactorise) {
+  Evaluation last;
+  bool first = true;
+  const auto response = [&](const Eigen::VectorXd& omega) {
+    last = evaluate(omega, t_new, dt, refactorise && first);
+    first = false;
+    return last.trial.velocities;
+  };
+  // Reset the acceleration when the trial's contact state differs from the previous trial's.
+  std::vector<Contact> previous_contacts = structure_.state().contacts;
+  const auto contact_changed = [&] {
+    const bool changed = last.trial.contacts != previous_contacts;
+    previous_contacts = last.trial.contacts;
+    return changed;
+  };
+  const CouplingResult r = solve_fixed_point(t_new, structure_.state().velocities, response, *relaxation_,
+                                             params_.coupling, contact_changed);
+  report_.coupling_iterations = r.iterations;
+  report_.residual_history = r.residual_history;
+  accept(last, t_new);
+}
+
+void FsiSolver::step_geometry_explicit(double t_new, double dt, bool refactorise) {
+  // Surface at the position extrapolated from ω^n, ω^{n-1}; the fluid is then affine in ω:
+  // solution(ω) = s_0 + ω s_1 with s_0 for u_Σ = 0 and s_1 for the unit rotation's u_Σ (b = 0).
+  const Eigen::VectorXd omega_n = structure_.state().velocities;
+  const Eigen::VectorXd predicted = 2.0 * omega_n - previous_velocities_;
+  const StructureState kinematics = structure_.kinematic_state(predicted, t_new, dt);
+  Evaluation e;
+  e.interpolation = place_surface(kinematics);
+  constrained_.prepare(fluid_, e.interpolation, refactorise);
+  const int n = static_cast<int>(fluid_.matrix().rows());
+  const int m = 2 * e.interpolation.size();
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + m);
+  rhs.head(n) = fluid_.rhs();
+  const Eigen::VectorXd x0 = constrained_.solve_augmented(rhs);
+  rhs.head(n).setZero();
+  StructureState unit = kinematics;
+  unit.velocities = Eigen::VectorXd::Ones(1);
+  rhs.tail(m) = surface_velocity(unit, e.interpolation);
+  const Eigen::VectorXd x1 = constrained_.solve_augmented(rhs);
+  const StructureLoad m0 = load_of(e.interpolation, x0.tail(m));
+  const StructureLoad m1 = load_of(e.interpolation, x1.tail(m));
+  // The structure answers each load; with M(ω) = M0 + ω M1 the exact fixed point of the scalar
+  // mid-point equation is found by the secant method in two evaluations (it is linear in ω
+  // unless a stop clamps it, and a clamp gives ω = 0 whatever the load).
+  const auto trial_for = [&](double omega) {
+    StructureLoad load;
+    load.moment = m0.moment + omega * m1.moment;
+    load.force = m0.force + omega * m1.force;
+    return std::pair{structure_.trial(load, t_new, dt), load};
+  };
+  double omega_a = omega_n[0];
+  double residual_a = trial_for(omega_a).first.velocities[0] - omega_a;
+  double omega = omega_a + residual_a;
+  auto [trial, load] = trial_for(omega);
+  const double residual_b = trial.velocities[0] - omega;
+  if (std::abs(residual_b - residual_a) > 0.0) omega = omega - residual_b * (omega - omega_a) / (residual_b - residual_a);
+  std::tie(trial, load) = trial_for(omega);
+  report_.coupling_iterations = 1;
+  report_.residual_history = {std::abs(trial.velocities[0] - omega)};
+  omega = trial.velocities[0];  // the structure's answer (0 when clamped at a stop)
+  e.fluid = constrained_.split(fluid_, e.interpolation, x0 + omega * x1);
+  e.trial = trial;
+  e.load = load_of(e.interpolation, e.fluid.multipliers);
+  accept(e, t_new);
+}
+
+const FsiStepReport& FsiSolver::step(double t_new, double dt) {
+  const bool refactorise = fluid_.refactorises_at(fluid_.steps_taken() + 1);
+  fluid_.assemble(t_new, dt);
+  if (params_.scheme == CouplingScheme::implicit && structure_.responds_to_load())
+    step_implicit(t_new, dt, refactorise);
+  else
+    step_geometry_explicit(t_new, dt, refactorise);
+  return report_;
+}
+
+}  // namespace engine

@@ -1,0 +1,82 @@
+#pragma once
+// One fluid–structure time step (SPEC §2): the fluid with the embedded surface's kinematic
+// constraint, the structure, and the implicit coupling by fixed point with acceleration.
+//   implicit:            for each iterate ω_k: surface at Σ^{n+1}(ω_k), constrained fluid solve,
+//                        load M from the multipliers, structure trial ω̃ — until |ω̃ - ω_k| small.
+//   geometry_explicit:   the surface is placed once per step at the extrapolated position; the
+//                        fluid solution is then affine in ω (two solves), and the scalar equation
+//                        J (ω - ω^n)/dt = M(ω) is solved exactly.
+#include <memory>
+
+#include "engine/coupling/fixed_point.hpp"
+#include "engine/fluid/fluid_solver.hpp"
+#include "engine/immersed/constrained_solver.hpp"
+#include "engine/immersed/embedded_surface.hpp"
+#include "engine/structure/structure.hpp"
+
+namespace engine {
+
+enum class CouplingScheme { implicit, geometry_explicit };
+
+struct FsiParams {
+  CouplingScheme scheme = CouplingScheme::implicit;
+  CouplingParams coupling;
+  double spacing_factor = 1.5;  // multiplier point spacing in local mesh sizes (SPEC §2)
+  bool closed_surface = false;  // a closed polygon (obstacle) rather than an open leaflet
+  Point moment_centre = Point(2.0, 1.0);  // the hinge C: moments are taken about it
+};
+
+// What one step did, for the time series.
+struct FsiStepReport {
+  int coupling_iterations = 0;
+  std::vector<double> residual_history;
+  StructureLoad load;         // on the structure, from the multipliers
+  double surface_power = 0;   // λ . K~U: the fluid's constraint power (P_valve in its budget)
+  double multiplier_conditioning = 0;
+};
+
+class FsiSolver {
+ public:
+  // Fluid, structure and mesh must outlive the solver. The multiplier points are sampled on the
+  // structure's initial surface and keep their number.
+  FsiSolver(FluidSolver& fluid, Structure& structure, const FsiParams& params);
+
+  // Advances fluid and structure from t to t_new = t + dt. Throws CouplingError (no
+  // convergence), EmbeddedSurfaceError (singular multipliers), Divergence (fluid blow-up).
+  const FsiStepReport& step(double t_new, double dt);
+
+  const FsiStepReport& report() const { return report_; }
+  // The surface interpolation and multipliers of the last accepted step (snapshots, probes).
+  const SurfaceInterpolation& interpolation() const { return interpolation_; }
+  const Eigen::VectorXd& multipliers() const { return multipliers_; }
+  const ConstrainedSolverCounts& linear_solver_counts() const { return constrained_.counts(); }
+
+ private:
+  struct Evaluation {  // the fluid and structure answer to one iterate
+    SurfaceInterpolation interpolation;
+    ConstrainedSolution fluid;
+    StructureState trial;
+    StructureLoad load;
+  };
+  SurfaceInterpolation place_surface(const StructureState& kinematics);
+  Eigen::VectorXd surface_velocity(const StructureState& kinematics, const SurfaceInterpolation& k) const;
+  StructureLoad load_of(const SurfaceInterpolation& k, const Eigen::VectorXd& multipliers) const;
+  Evaluation evaluate(const Eigen::VectorXd& omega, double t_new, double dt, bool refactorise);
+  void step_implicit(double t_new, double dt, bool refactorise);
+  void step_geometry_explicit(double t_new, double dt, bool refactorise);
+  void accept(const Evaluation& e, double t_new);
+
+  FluidSolver& fluid_;
+  Structure& structure_;
+  FsiParams params_;
+  PointLocator locator_;
+  SurfaceSampling sampling_;
+  ConstrainedSolver constrained_;
+  std::unique_ptr<Relaxation> relaxation_;
+  SurfaceInterpolation interpolation_;
+  Eigen::VectorXd multipliers_;
+  Eigen::VectorXd previous_velocities_;  // ω^{n-1}, for the explicit extrapolation
+  FsiStepReport report_;
+};
+
+}  // namespace engine

@@ -1,0 +1,60 @@
+#pragma once
+// The paper's Test 1 (SPEC §1): straight tube [0, 6] x [0, 1], leaflet L = 0.8 hinged at (2, 1),
+// J = 0.51, from θ = 90° at rest, pulse inlet, stops [θ_block, 90°].
+#include <cmath>
+#include <vector>
+
+#include "engine/fluid/pressure_pulse.hpp"
+#include "engine/mesh/structured_mesher.hpp"
+#include "engine/run/channel_flow.hpp"
+#include "engine/run/fsi_solver.hpp"
+#include "engine/structure/rigid_leaflet.hpp"
+
+namespace test_support {
+
+struct FsiSample {
+  double t, theta_deg, tip_y, moment, p_in;
+  int iterations;
+  double residual_ratio;  // |P_num| / P_visc of the fluid budget
+};
+
+struct PaperFsiOptions {
+  double h = 1.0 / 16;
+  double dt = 1e-3;
+  double block_deg = 45.0;
+  double t_end = 0.8;
+  engine::CouplingScheme scheme = engine::CouplingScheme::implicit;
+  engine::CouplingParams::Acceleration acceleration = engine::CouplingParams::Acceleration::aitken;
+  double constant_relaxation = 0.5;
+};
+
+inline std::vector<FsiSample> run_paper_fsi(const PaperFsiOptions& o) {
+  using namespace engine;
+  ChannelMeshParams mp;
+  mp.h = o.h;
+  const Mesh mesh = make_half_channel(mp);
+  ChannelBoundaryOptions bc;
+  const PaperPulse pulse;
+  bc.inlet_pressure = pulse;
+  FluidSolver fluid(mesh, FluidParams{}, channel_boundaries(bc));
+  RigidLeafletParams lp;
+  lp.block_deg = o.block_deg;
+  RigidLeaflet leaflet(lp);
+  FsiParams fp;
+  fp.scheme = o.scheme;
+  fp.coupling.acceleration = o.acceleration;
+  fp.coupling.constant_relaxation = o.constant_relaxation;
+  FsiSolver fsi(fluid, leaflet, fp);
+  std::vector<FsiSample> samples;
+  const long steps = std::lround(o.t_end / o.dt);
+  for (long n = 1; n <= steps; ++n) {
+    const double t = n * o.dt;
+    const auto& r = fsi.step(t, o.dt);
+    const auto& e = fluid.energy();
+    samples.push_back({t, RigidLeaflet::theta_deg(leaflet.state()), leaflet.tip(leaflet.state()).y(), r.load.moment,
+                       pulse(t), r.coupling_iterations, std::abs(e.residual()) / e.viscous_dissipation});
+  }
+  return samples;
+}
+
+}  // namespace test_support

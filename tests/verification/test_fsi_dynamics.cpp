@@ -1,0 +1,64 @@
+// Dynamics of the paper's Test 1 (SPEC §1, §5) on a coarse mesh (h = 1/16), θ_block = 45°:
+// positive inlet pressure opens the valve (θ decreases) up to its stop, where it stays while the
+// moment pushes into it; negative pressure closes it back to 90°. The coupled energy budget
+// (with the constraint power P_valve) closes every step.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "support/paper_fsi.hpp"
+
+using test_support::FsiSample;
+
+TEST(FsiDynamics, PulseOpensTheValveToItsStopAndClosesIt) {
+  test_support::PaperFsiOptions o;  // h = 1/16, dt = 1e-3, block 45°, t in [0, 0.8]
+  const auto s = test_support::run_paper_fsi(o);
+  double sum = 0, worst = 0;
+  int max_iterations = 0;
+  bool reached_stop = false, stayed = true;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    sum += s[i].iterations;
+    max_iterations = std::max(max_iterations, s[i].iterations);
+    worst = std::max(worst, s[i].residual_ratio);
+    // Opening phase (p_in = +p0 on [0, 0.3)): θ never increases.
+    if (s[i].t < 0.3 && i > 0) EXPECT_LE(s[i].theta_deg, s[i - 1].theta_deg + 1e-12) << "t = " << s[i].t;
+    if (std::abs(s[i].theta_deg - 45.0) < 1e-9) reached_stop = true;
+    // At the stop, the leaflet stays while the moment pushes into it (M > 0).
+    if (reached_stop && s[i].moment > 0 && i > 0 && std::abs(s[i - 1].theta_deg - 45.0) < 1e-9)
+      stayed = stayed && std::abs(s[i].theta_deg - 45.0) < 1e-9;
+  }
+  std::printf("mean coupling iterations %.2f, max %d, worst |P_num|/P_visc %.2e, final θ %.3f\n", sum / s.size(),
+              max_iterations, worst, s.back().theta_deg);
+  EXPECT_TRUE(reached_stop);
+  EXPECT_TRUE(stayed);
+  // Tip ordinate at the 45° stop: 1 - 0.8 sin 45° = 0.4343 (the paper's Fig. 5 plateau).
+  const auto at_stop = std::find_if(s.begin(), s.end(), [](const FsiSample& x) { return x.t >= 0.3; });
+  EXPECT_NEAR(at_stop->tip_y, 1 - 0.8 * std::sin(M_PI / 4), 1e-9);
+  // Closing: the -p0 plateau brings it back to the 90° stop (tip 0.2) by the end of the cycle.
+  EXPECT_NEAR(s.back().theta_deg, 90.0, 1e-9);
+  EXPECT_NEAR(s.back().tip_y, 0.2, 1e-9);
+  EXPECT_LE(sum / s.size(), 4.0);  // issue target: mean <= 4 with Aitken
+  EXPECT_LT(worst, 1e-8);          // energy identity including P_valve
+}
+
+TEST(FsiDynamics, AitkenNeedsFewerIterationsThanTheBestConstantRelaxation) {
+  // Opening phase only (t in [0, 0.2]: the leaflet moves at every step, so every step couples).
+  test_support::PaperFsiOptions o;
+  o.t_end = 0.2;
+  const auto mean_iterations = [&](const test_support::PaperFsiOptions& options) {
+    double sum = 0;
+    for (const auto& x : test_support::run_paper_fsi(options)) sum += x.iterations;
+    return sum / (options.t_end / options.dt);
+  };
+  const double aitken = mean_iterations(o);
+  double best_constant = 1e300;
+  o.acceleration = engine::CouplingParams::Acceleration::constant;
+  for (double mu : {0.3, 0.5, 0.7, 0.9}) {
+    o.constant_relaxation = mu;
+    const double m = mean_iterations(o);
+    std::printf("constant relaxation %.1f: mean %.2f iterations per step\n", mu, m);
+    best_constant = std::min(best_constant, m);
+  }
+  std::printf("Aitken: mean %.2f iterations per step\n", aitken);
+  EXPECT_LT(aitken, best_constant);
+}
