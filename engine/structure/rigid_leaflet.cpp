@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <utility>
@@ -13,6 +14,7 @@ namespace engine {
 namespace {
 
 constexpr double radians_per_degree = std::numbers::pi / 180.0;
+constexpr double ongoing_end = std::numeric_limits<double>::quiet_NaN();  // ContactInterval::end while it lasts
 
 // Step of the central difference that turns a prescribed θ(t) into ω = −θ̇ [s]: relative to
 // max(1 s, |t|), 1e-6 balances truncation (h² θ'''/6 ~ 1e-11 rad/s for a 1 Hz motion) against
@@ -140,22 +142,18 @@ StructureState RigidLeaflet::free_trial(double moment, double t_new, double dt) 
 StructureState RigidLeaflet::trial(const StructureLoad& load, double t_new, double dt) const {
   require(std::isfinite(dt) && dt > 0.0, "dt", dt, "must be positive and finite");
   require(std::isfinite(t_new), "t_new", t_new, "must be finite");
-  switch (params_.mode) {
-    case MotionMode::free:
-      require(std::isfinite(load.moment), "structure load.moment", load.moment, "must be finite");
-      return free_trial(load.moment, t_new, dt);
-    case MotionMode::fixed: {
-      StructureState state = state_;
-      state.time = t_new;
-      return state;
-    }
-    case MotionMode::prescribed: {
-      StructureState state = prescribed_state(t_new);
-      state.load_power = omega(state) * load.moment;
-      return state;
-    }
+  if (params_.mode == MotionMode::fixed) {
+    StructureState state = state_;
+    state.time = t_new;
+    return state;
   }
-  return state_;  // unreachable: every mode is handled above
+  if (params_.mode == MotionMode::prescribed) {
+    StructureState state = prescribed_state(t_new);
+    state.load_power = omega(state) * load.moment;
+    return state;
+  }
+  require(std::isfinite(load.moment), "structure load.moment", load.moment, "must be finite");
+  return free_trial(load.moment, t_new, dt);
 }
 
 StructureState RigidLeaflet::kinematic_state(const Eigen::VectorXd& interface_values, double t_new,
@@ -178,9 +176,8 @@ void RigidLeaflet::commit(const StructureState& trial) {
   const Contact after = contact(trial);
   if (before != after) {
     if (before != Contact::none) contact_intervals_.back().end = trial.time;
-    if (after != Contact::none) contact_intervals_.push_back({after, trial.time});
+    if (after != Contact::none) contact_intervals_.push_back({after, trial.time, ongoing_end, trial.clamp_energy_loss});
   }
-  if (after != Contact::none) contact_intervals_.back().energy_loss += trial.clamp_energy_loss;
   total_clamp_energy_loss_ += trial.clamp_energy_loss;
   state_ = trial;
 }

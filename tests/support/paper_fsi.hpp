@@ -26,6 +26,7 @@ struct PaperFsiOptions {
   engine::CouplingScheme scheme = engine::CouplingScheme::implicit;
   engine::CouplingParams::Acceleration acceleration = engine::CouplingParams::Acceleration::aitken;
   double constant_relaxation = 0.5;
+  int max_coupling_iterations = 50;
 };
 
 inline std::vector<FsiSample> run_paper_fsi(const PaperFsiOptions& o) {
@@ -44,6 +45,7 @@ inline std::vector<FsiSample> run_paper_fsi(const PaperFsiOptions& o) {
   fp.scheme = o.scheme;
   fp.coupling.acceleration = o.acceleration;
   fp.coupling.constant_relaxation = o.constant_relaxation;
+  fp.coupling.max_iterations = o.max_coupling_iterations;
   FsiSolver fsi(fluid, leaflet, fp);
   std::vector<FsiSample> samples;
   const long steps = std::lround(o.t_end / o.dt);

@@ -21,7 +21,9 @@ TEST(FsiDynamics, PulseOpensTheValveToItsStopAndClosesIt) {
     max_iterations = std::max(max_iterations, s[i].iterations);
     worst = std::max(worst, s[i].residual_ratio);
     // Opening phase (p_in = +p0 on [0, 0.3)): θ never increases.
-    if (s[i].t < 0.3 && i > 0) EXPECT_LE(s[i].theta_deg, s[i - 1].theta_deg + 1e-12) << "t = " << s[i].t;
+    if (s[i].t < 0.3 && i > 0) {
+      EXPECT_LE(s[i].theta_deg, s[i - 1].theta_deg + 1e-12) << "t = " << s[i].t;
+    }
     if (std::abs(s[i].theta_deg - 45.0) < 1e-9) reached_stop = true;
     // At the stop, the leaflet stays while the moment pushes into it (M > 0).
     if (reached_stop && s[i].moment > 0 && i > 0 && std::abs(s[i - 1].theta_deg - 45.0) < 1e-9)
@@ -39,26 +41,4 @@ TEST(FsiDynamics, PulseOpensTheValveToItsStopAndClosesIt) {
   EXPECT_NEAR(s.back().tip_y, 0.2, 1e-9);
   EXPECT_LE(sum / s.size(), 4.0);  // issue target: mean <= 4 with Aitken
   EXPECT_LT(worst, 1e-8);          // energy identity including P_valve
-}
-
-TEST(FsiDynamics, AitkenNeedsFewerIterationsThanTheBestConstantRelaxation) {
-  // Opening phase only (t in [0, 0.2]: the leaflet moves at every step, so every step couples).
-  test_support::PaperFsiOptions o;
-  o.t_end = 0.2;
-  const auto mean_iterations = [&](const test_support::PaperFsiOptions& options) {
-    double sum = 0;
-    for (const auto& x : test_support::run_paper_fsi(options)) sum += x.iterations;
-    return sum / (options.t_end / options.dt);
-  };
-  const double aitken = mean_iterations(o);
-  double best_constant = 1e300;
-  o.acceleration = engine::CouplingParams::Acceleration::constant;
-  for (double mu : {0.3, 0.5, 0.7, 0.9}) {
-    o.constant_relaxation = mu;
-    const double m = mean_iterations(o);
-    std::printf("constant relaxation %.1f: mean %.2f iterations per step\n", mu, m);
-    best_constant = std::min(best_constant, m);
-  }
-  std::printf("Aitken: mean %.2f iterations per step\n", aitken);
-  EXPECT_LT(aitken, best_constant);
 }

@@ -110,7 +110,8 @@ TEST(FixedPointCoupling, TooFewIterationsOrANaNResponseThrow) {
 // evaluations. Without it the loop cannot stop.
 TEST(FixedPointCoupling, AbsoluteToleranceStopsAtZero) {
   ConstantRelaxation relaxation(0.2);
-  const CouplingResult result = solve_fixed_point(0.0, scalar(1.0), linear_map(-3.0, 0.0), relaxation, CouplingParams{});
+  const CouplingResult result =
+      solve_fixed_point(0.0, scalar(1.0), linear_map(-3.0, 0.0), relaxation, CouplingParams{});
   EXPECT_EQ(result.iterations, 14);
   EXPECT_LE(result.final_residual, 1e-8);
   CouplingParams relative_only;

@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "engine/common/errors.hpp"
 #include "engine/structure/rigid_leaflet.hpp"
