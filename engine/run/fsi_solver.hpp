@@ -50,6 +50,9 @@ class FsiSolver {
   const SurfaceInterpolation& interpolation() const { return interpolation_; }
   const Eigen::VectorXd& multipliers() const { return multipliers_; }
   const ConstrainedSolverCounts& linear_solver_counts() const { return constrained_.counts(); }
+  const FluidSolver& fluid() const { return fluid_; }
+  const Structure& structure() const { return structure_; }
+  const FsiParams& params() const { return params_; }
 
  private:
   struct Evaluation {  // the fluid and structure answer to one iterate

@@ -16,6 +16,8 @@ struct FsiSample {
   double t, theta_deg, tip_y, moment, p_in;
   int iterations;
   double residual_ratio;  // |P_num| / P_visc of the fluid budget
+  double viscous;         // P_visc [erg/(s cm)]
+  double numerical;       // D_time + D_stab + D_backflow [erg/(s cm)]
 };
 
 struct PaperFsiOptions {
@@ -54,7 +56,8 @@ inline std::vector<FsiSample> run_paper_fsi(const PaperFsiOptions& o) {
     const auto& r = fsi.step(t, o.dt);
     const auto& e = fluid.energy();
     samples.push_back({t, RigidLeaflet::theta_deg(leaflet.state()), leaflet.tip(leaflet.state()).y(), r.load.moment,
-                       pulse(t), r.coupling_iterations, std::abs(e.residual()) / e.viscous_dissipation});
+                       pulse(t), r.coupling_iterations, std::abs(e.residual()) / e.viscous_dissipation,
+                       e.viscous_dissipation, e.numerical_dissipation()});
   }
   return samples;
 }

@@ -1,0 +1,174 @@
+#include "engine/run/valve_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "engine/common/errors.hpp"
+
+namespace engine {
+
+void run_valve(FsiSolver& fsi, const TimeGrid& grid, const std::vector<ValveObserver*>& observers) {
+  require(grid.dt > 0.0, "time.dt", grid.dt, "time step must be positive");
+  try {
+    for (long n = 1; n <= grid.steps; ++n) {
+      fsi.step(grid.time(n), grid.dt);
+      for (auto* o : observers) o->on_step(fsi, n);
+    }
+  } catch (...) {
+    for (auto* o : observers) o->on_finish(fsi, false);
+    throw;
+  }
+  for (auto* o : observers) o->on_finish(fsi, true);
+}
+
+std::vector<CsvColumn> ValveSeriesRecorder::columns() {
+  const std::string power = "erg/(s cm)";
+  return {{"step", "1"},          {"t", "s"},
+          {"p_in", "dyn/cm^2"},   {"theta", "deg"},
+          {"omega", "rad/s"},     {"tip_y", "cm"},
+          {"contact", "1"},       {"Q_in", "cm^2/s"},
+          {"Q_out", "cm^2/s"},    {"Q_valve", "cm^2/s"},
+          {"E_k", "erg/cm"},      {"E_s", "erg/cm"},
+          {"dEk_dt", power},      {"dEs_dt", power},
+          {"P_in", power},        {"P_out", power},
+          {"P_visc", power},      {"P_valve", power},
+          {"D_time", power},      {"D_pstab", power},
+          {"D_supg", power},      {"D_backflow", power},
+          {"D_struct", power},    {"P_clamp", power},
+          {"P_num", power},       {"leakage", "1"},
+          {"moment", "dyn"},      {"F_x", "dyn/cm"},
+          {"F_y", "dyn/cm"},      {"coupling_iterations", "1"},
+          {"multiplier_condition", "1"}};
+}
+
+ValveSeriesRecorder::ValveSeriesRecorder(std::filesystem::path file, const RigidLeaflet& leaflet,
+                                         TimeFunction inlet_pressure, double valve_section_x, double dt)
+    : csv_(std::move(file), columns()), leaflet_(leaflet), inlet_pressure_(std::move(inlet_pressure)),
+      valve_section_x_(valve_section_x), dt_(dt), previous_structure_energy_(leaflet.kinetic_energy(leaflet.state())) {
+  require(dt > 0.0, "time.dt", dt, "time step must be positive");
+}
+
+namespace {
+
+// Outward flux through the vertical line x = x_s: int u_x dy along the edges of triangles
+// straddling it (u_x linear on each crossing segment: the trapezoid rule is exact).
+double section_flow_rate(const Mesh& mesh, const Eigen::VectorXd& state, double x_s) {
+  double q = 0.0;
+  for (int t = 0; t < mesh.num_triangles(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    std::array<std::pair<double, double>, 2> crossing;  // (y, u_x) where the edges meet x = x_s
+    int found = 0;
+    for (int a = 0; a < 3 && found < 2; ++a) {
+      const Point& p = mesh.vertices[tri[a]];
+      const Point& r = mesh.vertices[tri[(a + 1) % 3]];
+      // Half-open test so a vertex on the line is counted once per triangle side.
+      if ((p.x() < x_s) == (r.x() < x_s)) continue;
+      const double s = (x_s - p.x()) / (r.x() - p.x());
+      crossing[found++] = {p.y() + s * (r.y() - p.y()), (1 - s) * state[3 * tri[a]] + s * state[3 * tri[(a + 1) % 3]]};
+    }
+    if (found == 2) q += 0.5 * (crossing[0].second + crossing[1].second) * std::abs(crossing[1].first - crossing[0].first);
+  }
+  return q;
+}
+
+}  // namespace
+
+void ValveSeriesRecorder::on_step(const FsiSolver& fsi, long n) {
+  const FluidSolver& fluid = fsi.fluid();
+  const EnergyBudget& e = fluid.energy();
+  const StructureState& s = leaflet_.state();
+  const FsiStepReport& r = fsi.report();
+  const double t = fluid.time();
+  const double dt = dt_;
+  const double structure_energy = leaflet_.kinetic_energy(s);
+  const BoundaryFlux* inlet = e.boundary("inlet");
+  const BoundaryFlux* outlet = e.boundary("outlet");
+  const double q_in = -inlet->flow_rate;
+  const double p_in = inlet_pressure_ ? inlet_pressure_(t) : 0.0;
+  const double row[] = {static_cast<double>(n),
+                        t,
+                        p_in,
+                        RigidLeaflet::theta_deg(s),
+                        RigidLeaflet::omega(s),
+                        leaflet_.tip(s).y(),
+                        static_cast<double>(static_cast<int>(RigidLeaflet::contact(s))),
+                        q_in,
+                        outlet->flow_rate,
+                        section_flow_rate(fluid.mesh(), fluid.state(), valve_section_x_),
+                        e.kinetic_energy,
+                        structure_energy,
+                        e.kinetic_energy_rate,
+                        (structure_energy - previous_structure_energy_) / dt,
+                        inlet->power_in(),
+                        -outlet->power_in(),
+                        e.viscous_dissipation,
+                        e.constraint_power,
+                        e.time_dissipation,
+                        e.pressure_stabilisation,
+                        e.supg_work,
+                        e.backflow_dissipation(),
+                        s.dissipation,
+                        s.clamp_energy_loss / dt,
+                        e.residual(),
+                        p_in * q_in != 0.0 ? e.pressure_stabilisation / (p_in * q_in) : 0.0,
+                        r.load.moment,
+                        r.load.force.x(),
+                        r.load.force.y(),
+                        static_cast<double>(r.coupling_iterations),
+                        r.multiplier_conditioning};
+  previous_structure_energy_ = structure_energy;
+  csv_.append(row);
+}
+
+void ValveSeriesRecorder::on_finish(const FsiSolver&, bool completed) {
+  if (completed) csv_.commit();
+}
+
+ValveSnapshotWriter::ValveSnapshotWriter(std::filesystem::path folder, const TimeGrid& grid,
+                                         const std::vector<double>& times)
+    : folder_(std::move(folder)), collection_(folder_ / "fields.pvd") {
+  for (double t : times) {
+    const long n = std::lround((t - grid.t0) / grid.dt);
+    if (n < 0 || n > grid.steps) throw InvalidInput("snapshot time", to_text(t), "outside the simulated interval");
+    steps_.push_back(n);
+  }
+  std::sort(steps_.begin(), steps_.end());
+  steps_.erase(std::unique(steps_.begin(), steps_.end()), steps_.end());
+}
+
+void ValveSnapshotWriter::on_step(const FsiSolver& fsi, long n) {
+  if (std::binary_search(steps_.begin(), steps_.end(), n)) write(fsi, n);
+}
+
+void ValveSnapshotWriter::write(const FsiSolver& fsi, long n) {
+  const FluidSolver& fluid = fsi.fluid();
+  char fields[32], surface[32];
+  std::snprintf(fields, sizeof(fields), "fields_%06ld.vtu", n);
+  std::snprintf(surface, sizeof(surface), "surface_%06ld.vtp", n);
+  const std::vector<double> velocity = fluid.velocity_field();
+  const Eigen::VectorXd pressure = fluid.pressure();
+  const std::vector<double> vorticity = fluid.vorticity();
+  write_vtu(folder_ / fields, fluid.mesh(),
+            {{"velocity", 2, velocity},
+             {"pressure", 1, std::span<const double>(pressure.data(), static_cast<std::size_t>(pressure.size()))},
+             {"vorticity", 1, vorticity}});
+  const SurfaceInterpolation& k = fsi.interpolation();
+  const Eigen::VectorXd& lambda = fsi.multipliers();
+  std::vector<Point> points;
+  std::vector<double> multiplier;
+  const bool closed = fsi.params().closed_surface;
+  if (!closed) {  // the open leaflet starts at its hinge, which carries no multiplier point
+    points.push_back(fsi.structure().surface(fsi.structure().state()).front());
+    multiplier.insert(multiplier.end(), {0.0, 0.0});
+  }
+  for (int i = 0; i < k.size(); ++i) {
+    points.push_back(k.points[i]);
+    multiplier.insert(multiplier.end(), {lambda[2 * i], lambda[2 * i + 1]});
+  }
+  write_vtp_polyline(folder_ / surface, points, closed, {{"multiplier", 2, multiplier}});
+  collection_.add(fluid.time(), fields, 0);
+  collection_.add(fluid.time(), surface, 1);
+}
+
+}  // namespace engine
