@@ -60,4 +60,19 @@ KrylovResult gmres(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::Vecto
   return result;
 }
 
+double refine(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x, const Preconditioner& solve,
+              double tolerance, int max_steps) {
+  const double b_norm = b.norm();
+  if (b_norm == 0.0) return 0.0;
+  Eigen::VectorXd r = b - a * x, correction;
+  double relative = r.norm() / b_norm;
+  for (int k = 0; k < max_steps && relative > tolerance; ++k) {
+    solve(r, correction);
+    x += correction;
+    r = b - a * x;
+    relative = r.norm() / b_norm;
+  }
+  return relative;
+}
+
 }  // namespace engine

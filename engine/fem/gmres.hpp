@@ -21,4 +21,11 @@ using Preconditioner = std::function<void(const Eigen::VectorXd& r, Eigen::Vecto
 KrylovResult gmres(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                    const Preconditioner& preconditioner, double tolerance, int max_iterations);
 
+// Classical iterative refinement of a direct solve: x += M^{-1}(b - A x) until
+// |b - A x| <= tolerance |b| or max_steps. A plain LU solve of the augmented (u, p, λ) system,
+// whose λ block is zero, can leave a relative residual of 1e-7 on fine meshes; one or two steps
+// bring it to round-off. Returns the final relative residual.
+double refine(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x, const Preconditioner& solve,
+              double tolerance, int max_steps = 3);
+
 }  // namespace engine

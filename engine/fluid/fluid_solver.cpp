@@ -231,6 +231,8 @@ Eigen::VectorXd FluidSolver::solve(const Eigen::VectorXd& rhs) {
   }
   if (!factorisation_is_current_) factorise();
   lu_.solve(rhs, x);
+  refine(matrix_, rhs, x, [this](const Eigen::VectorXd& v, Eigen::VectorXd& z) { lu_.solve(v, z); },
+         params_.linear_solver.krylov_tolerance);
   ++counts_.direct_solves;
   times_.solve += seconds_since(start);
   return x;

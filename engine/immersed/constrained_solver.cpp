@@ -88,6 +88,8 @@ Eigen::VectorXd ConstrainedSolver::solve_augmented(const Eigen::VectorXd& rhs) {
     factorisation_is_current_ = true;
   }
   lu_.solve(rhs, x);
+  refine(augmented_, rhs, x, [this](const Eigen::VectorXd& v, Eigen::VectorXd& z) { lu_.solve(v, z); },
+         params_.krylov_tolerance);
   return x;
 }
 
