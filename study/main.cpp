@@ -14,6 +14,7 @@
 #include "engine/mesh/structured_mesher.hpp"
 #include "engine/run/channel_flow.hpp"
 #include "engine/run/fluid_observers.hpp"
+#include "engine/run/valve_geometry.hpp"
 #include "engine/run/valve_run.hpp"
 
 namespace {
@@ -85,19 +86,21 @@ int main(int argc, char** argv) {
   std::filesystem::path output = "results/paper_test1";
   int cycles = 1;
   double h = 1.0 / 32, dt = 1e-3, block_deg = 45.0;
-  bool quiet = false, no_valve = false;
+  bool quiet = false, no_valve = false, sinus = false;
   app.add_option("-o,--output", output, "output folder")->capture_default_str();
   app.add_option("--cycles", cycles, "number of pulse periods (0.8 s each)")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--h", h, "mesh size [cm]")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--dt", dt, "time step [s]")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--block", block_deg, "opening stop theta_block [deg] (10, 20, 45: cases 1-3)")->capture_default_str();
   app.add_flag("--no-valve", no_valve, "the tube without a valve");
+  app.add_flag("--sinus", sinus, "the aortic-sinus wall of Test 2 (a bulge just downstream of the hinge, SPEC §5)");
   app.add_flag("-q,--quiet", quiet, "no progress lines");
   CLI11_PARSE(app, argc, argv);
 
   try {
     engine::ChannelMeshParams mesh_params;
     mesh_params.h = h;
+    if (sinus) mesh_params.wall_profile = engine::sinus_wall();
     const engine::Mesh mesh = engine::make_half_channel(mesh_params);
     const engine::PaperPulse pulse;
     engine::ChannelBoundaryOptions bc;
@@ -121,9 +124,10 @@ int main(int argc, char** argv) {
     } else {
       engine::RigidLeafletParams valve;
       valve.block_deg = block_deg;
+      engine::check_leaflet_fits(valve, mesh);
       engine::RigidLeaflet leaflet(valve);
       engine::FsiSolver fsi(fluid, leaflet, engine::FsiParams{});
-      engine::ValveSeriesRecorder series(output / "series.csv", leaflet, pulse, valve.hinge.x(), dt);
+      engine::ValveSeriesRecorder series(output / "series.csv", mesh, leaflet, pulse, valve.hinge.x(), dt);
       engine::ValveSnapshotWriter snapshots(output, grid, snapshot_times);
       ValveProgress log(progress, leaflet);
       engine::run_valve(fsi, grid, {&series, &snapshots, &log});

@@ -42,37 +42,13 @@ std::vector<CsvColumn> ValveSeriesRecorder::columns() {
           {"multiplier_condition", "1"}};
 }
 
-ValveSeriesRecorder::ValveSeriesRecorder(std::filesystem::path file, const RigidLeaflet& leaflet,
+ValveSeriesRecorder::ValveSeriesRecorder(std::filesystem::path file, const Mesh& mesh, const RigidLeaflet& leaflet,
                                          TimeFunction inlet_pressure, double valve_section_x, double dt)
     : csv_(std::move(file), columns()), leaflet_(leaflet), inlet_pressure_(std::move(inlet_pressure)),
-      valve_section_x_(valve_section_x), dt_(dt), previous_structure_energy_(leaflet.kinetic_energy(leaflet.state())) {
+      valve_section_x_(valve_section_x), dt_(dt), previous_structure_energy_(leaflet.kinetic_energy(leaflet.state())),
+      probe_(mesh) {
   require(dt > 0.0, "time.dt", dt, "time step must be positive");
 }
-
-namespace {
-
-// Outward flux through the vertical line x = x_s: int u_x dy along the edges of triangles
-// straddling it (u_x linear on each crossing segment: the trapezoid rule is exact).
-double section_flow_rate(const Mesh& mesh, const Eigen::VectorXd& state, double x_s) {
-  double q = 0.0;
-  for (int t = 0; t < mesh.num_triangles(); ++t) {
-    const auto& tri = mesh.triangles[t];
-    std::array<std::pair<double, double>, 2> crossing;  // (y, u_x) where the edges meet x = x_s
-    int found = 0;
-    for (int a = 0; a < 3 && found < 2; ++a) {
-      const Point& p = mesh.vertices[tri[a]];
-      const Point& r = mesh.vertices[tri[(a + 1) % 3]];
-      // Half-open test so a vertex on the line is counted once per triangle side.
-      if ((p.x() < x_s) == (r.x() < x_s)) continue;
-      const double s = (x_s - p.x()) / (r.x() - p.x());
-      crossing[found++] = {p.y() + s * (r.y() - p.y()), (1 - s) * state[3 * tri[a]] + s * state[3 * tri[(a + 1) % 3]]};
-    }
-    if (found == 2) q += 0.5 * (crossing[0].second + crossing[1].second) * std::abs(crossing[1].first - crossing[0].first);
-  }
-  return q;
-}
-
-}  // namespace
 
 void ValveSeriesRecorder::on_step(const FsiSolver& fsi, long n) {
   const FluidSolver& fluid = fsi.fluid();
@@ -95,7 +71,7 @@ void ValveSeriesRecorder::on_step(const FsiSolver& fsi, long n) {
                         static_cast<double>(static_cast<int>(RigidLeaflet::contact(s))),
                         q_in,
                         outlet->flow_rate,
-                        section_flow_rate(fluid.mesh(), fluid.state(), valve_section_x_),
+                        probe_.integrate_section(fluid.state(), valve_section_x_).flow_rate,
                         e.kinetic_energy,
                         structure_energy,
                         e.kinetic_energy_rate,

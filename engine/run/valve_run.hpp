@@ -8,6 +8,7 @@
 
 #include "engine/io/csv_writer.hpp"
 #include "engine/io/vtk_writer.hpp"
+#include "engine/probes/line_probe.hpp"
 #include "engine/run/fsi_solver.hpp"
 #include "engine/run/time_loop.hpp"
 #include "engine/structure/rigid_leaflet.hpp"
@@ -29,8 +30,8 @@ void run_valve(FsiSolver& fsi, const TimeGrid& grid, const std::vector<ValveObse
 class ValveSeriesRecorder : public ValveObserver {
  public:
   // dt: the run's time step (rates of the structure energy and clamp losses).
-  ValveSeriesRecorder(std::filesystem::path file, const RigidLeaflet& leaflet, TimeFunction inlet_pressure,
-                      double valve_section_x, double dt);
+  ValveSeriesRecorder(std::filesystem::path file, const Mesh& mesh, const RigidLeaflet& leaflet,
+                      TimeFunction inlet_pressure, double valve_section_x, double dt);
   void on_step(const FsiSolver& fsi, long n) override;
   void on_finish(const FsiSolver& fsi, bool completed) override;
   static std::vector<CsvColumn> columns();
@@ -42,6 +43,7 @@ class ValveSeriesRecorder : public ValveObserver {
   double valve_section_x_;
   double dt_;
   double previous_structure_energy_;
+  FieldProbe probe_;
 };
 
 // Field snapshots (fields_<step>.vtu) and the surface with its multipliers (surface_<step>.vtp:

@@ -29,12 +29,14 @@ struct PaperFsiOptions {
   engine::CouplingParams::Acceleration acceleration = engine::CouplingParams::Acceleration::aitken;
   double constant_relaxation = 0.5;
   int max_coupling_iterations = 50;
+  bool sinus = false;  // the aortic-sinus wall of Test 2 (SPEC §5 defaults)
 };
 
 inline std::vector<FsiSample> run_paper_fsi(const PaperFsiOptions& o) {
   using namespace engine;
   ChannelMeshParams mp;
   mp.h = o.h;
+  if (o.sinus) mp.wall_profile = sinus_wall();
   const Mesh mesh = make_half_channel(mp);
   ChannelBoundaryOptions bc;
   const PaperPulse pulse;
