@@ -12,13 +12,15 @@ FsiSolver::FsiSolver(FluidSolver& fluid, Structure& structure, const FsiParams& 
   sampling_ = sample_surface(structure_.surface(structure_.state()), params_.closed_surface, fluid_.mesh(), locator_,
                              params_.spacing_factor);
   interpolation_ = place_surface(structure_.state());
-  report_.multiplier_conditioning = check_multiplier_conditioning(interpolation_, fluid_.is_dirichlet());
   multipliers_ = Eigen::VectorXd::Zero(2 * interpolation_.size());
   previous_velocities_ = structure_.state().velocities;
 }
 
 SurfaceInterpolation FsiSolver::place_surface(const StructureState& kinematics) {
-  return interpolate_at(place_points(structure_.surface(kinematics), sampling_), fluid_.mesh(), locator_);
+  // Every rebuild is checked: garbage forces from a singular multiplier block must stop the run.
+  SurfaceInterpolation k = interpolate_at(place_points(structure_.surface(kinematics), sampling_), fluid_.mesh(), locator_);
+  report_.multiplier_conditioning = check_multiplier_conditioning(k, fluid_.is_dirichlet());
+  return k;
 }
 
 Eigen::VectorXd FsiSolver::surface_velocity(const StructureState& kinematics, const SurfaceInterpolation& k) const {
