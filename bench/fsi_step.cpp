@@ -78,6 +78,8 @@ int main(int argc, char** argv) {
   std::printf("| variant | step [ms] | / fluid-only | mean iterations | max iterations |\n|---|---|---|---|---|\n");
   const Timing fluid = run(mesh, interval, 0, CouplingParams::Acceleration::aitken, 0);
   std::printf("| fluid only | %.2f | 1.00 | - | - |\n", fluid.mean_ms);
+  const Timing direct = run(mesh, 1, 0, CouplingParams::Acceleration::aitken, 0);
+  std::printf("| fluid only, fresh LU every step | %.2f | %.2f | - | - |\n", direct.mean_ms, direct.mean_ms / fluid.mean_ms);
   const auto row = [&](const char* name, const Timing& t) {
     std::printf("| %s | %.2f | %.2f | %.2f | %d |\n", name, t.mean_ms, t.mean_ms / fluid.mean_ms, t.mean_iterations,
                 t.max_iterations);
@@ -85,7 +87,6 @@ int main(int argc, char** argv) {
   };
   row("geometry-explicit", run(mesh, interval, 2, CouplingParams::Acceleration::aitken, 0));
   row("implicit, Aitken", run(mesh, interval, 1, CouplingParams::Acceleration::aitken, 0));
-  row("implicit, constant 0.9", run(mesh, interval, 1, CouplingParams::Acceleration::constant, 0.9));
   row("implicit, constant 1.0", run(mesh, interval, 1, CouplingParams::Acceleration::constant, 1.0));
   return 0;
 }

@@ -127,7 +127,7 @@ void FsiSolver::step_geometry_explicit(double t_new, double dt, bool refactorise
 }
 
 const FsiStepReport& FsiSolver::step(double t_new, double dt) {
-  const bool refactorise = fluid_.refactorises_at(fluid_.steps_taken() + 1);
+  const bool refactorise = params_.refactorise_every_step || fluid_.refactorises_at(fluid_.steps_taken() + 1);
   fluid_.assemble(t_new, dt);
   if (params_.scheme == CouplingScheme::implicit && structure_.responds_to_load())
     step_implicit(t_new, dt, refactorise);

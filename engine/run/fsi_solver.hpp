@@ -24,6 +24,11 @@ struct FsiParams {
   double spacing_factor = 1.5;  // multiplier point spacing in local mesh sizes (SPEC §2)
   bool closed_surface = false;  // a closed polygon (obstacle) rather than an open leaflet
   Point moment_centre = Point(2.0, 1.0);  // the hinge C: moments are taken about it
+  // Factorise the augmented system at the first coupling iteration of every step (the later
+  // iterations solve by GMRES on it). false: only on the fluid's refactorisation steps — measured
+  // slower, the surface moves ~0.1 cell per step and a 10-step-old factorisation needs 13.5 GMRES
+  // iterations per solve instead of 2 (docs/performance.md).
+  bool refactorise_every_step = true;
 };
 
 // What one step did, for the time series.
