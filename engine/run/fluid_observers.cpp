@@ -54,16 +54,7 @@ void SeriesRecorder::on_finish(const FluidSolver&, bool completed) {
 }
 
 SnapshotWriter::SnapshotWriter(std::filesystem::path folder, const TimeGrid& grid, const std::vector<double>& times)
-    : folder_(std::move(folder)), collection_(folder_ / "fields.pvd") {
-  for (double t : times) {
-    const long n = std::lround((t - grid.t0) / grid.dt);
-    if (n < 0 || n > grid.steps)
-      throw InvalidInput("snapshot time", to_text(t), "outside the simulated interval");
-    steps_.push_back(n);
-  }
-  std::sort(steps_.begin(), steps_.end());
-  steps_.erase(std::unique(steps_.begin(), steps_.end()), steps_.end());
-}
+    : folder_(std::move(folder)), steps_(snapshot_steps(grid, times)), collection_(folder_ / "fields.pvd") {}
 
 void SnapshotWriter::on_step(const FluidSolver& solver, long n) {
   if (std::binary_search(steps_.begin(), steps_.end(), n)) write(solver, n);

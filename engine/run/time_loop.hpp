@@ -23,6 +23,10 @@ class StepObserver {
   virtual void on_finish(const FluidSolver& /*solver*/, bool /*completed*/) {}
 };
 
+// The step indices nearest to the requested snapshot times, sorted and unique. Throws
+// InvalidInput for a time outside [t0, t0 + steps dt].
+std::vector<long> snapshot_steps(const TimeGrid& grid, const std::vector<double>& times);
+
 // Steps the solver from grid.t0 over grid.steps steps. Throws what the solver throws.
 void run_time_loop(FluidSolver& solver, const TimeGrid& grid, const std::vector<StepObserver*>& observers);
 

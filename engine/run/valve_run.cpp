@@ -103,15 +103,7 @@ void ValveSeriesRecorder::on_finish(const FsiSolver&, bool completed) {
 
 ValveSnapshotWriter::ValveSnapshotWriter(std::filesystem::path folder, const TimeGrid& grid,
                                          const std::vector<double>& times)
-    : folder_(std::move(folder)), collection_(folder_ / "fields.pvd") {
-  for (double t : times) {
-    const long n = std::lround((t - grid.t0) / grid.dt);
-    if (n < 0 || n > grid.steps) throw InvalidInput("snapshot time", to_text(t), "outside the simulated interval");
-    steps_.push_back(n);
-  }
-  std::sort(steps_.begin(), steps_.end());
-  steps_.erase(std::unique(steps_.begin(), steps_.end()), steps_.end());
-}
+    : folder_(std::move(folder)), steps_(snapshot_steps(grid, times)), collection_(folder_ / "fields.pvd") {}
 
 void ValveSnapshotWriter::on_step(const FsiSolver& fsi, long n) {
   if (std::binary_search(steps_.begin(), steps_.end(), n)) write(fsi, n);
