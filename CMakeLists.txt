@@ -28,6 +28,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SuiteSparseUMFPACK REQUIRED)
 
 add_subdirectory(engine)
+add_subdirectory(indices)
 add_subdirectory(study)
 
 if(AVS_BUILD_TESTS)

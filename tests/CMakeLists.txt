@@ -8,7 +8,7 @@ file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tes
 foreach(source IN LISTS TEST_SOURCES)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE avs_engine GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE avs_engine avs_indices GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE AVS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   if(name MATCHES "_long$")
