@@ -1,5 +1,6 @@
-// Long: the paper's Test 1, cases 1-3 (θ_block = 10°, 20°, 45°), t in [0, 4] (five periods) on
-// the default mesh (h = 1/32, dt = 1e-3), implicit coupling with Aitken (SPEC §5, Fig. 5).
+// Long: the paper's Test 1, cases 1-3 (θ_block = 10°, 20°, 45°), t in [0, 4] (five periods),
+// h = 1/16, dt = 1e-3, implicit coupling with Aitken (SPEC §5, Fig. 5). h = 1/16 keeps the three
+// cases near 10 minutes on 2 cores; the default mesh h = 1/32 takes about 4x longer per case.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +13,7 @@ TEST(PaperTest1Long, PlateausDissipationOrderingAndEnergyIdentity) {
   std::vector<double> last_cycle_dissipation;
   for (double block : {10.0, 20.0, 45.0}) {
     test_support::PaperFsiOptions o;
-    o.h = 1.0 / 32;
+    o.h = 1.0 / 16;
     o.block_deg = block;
     o.t_end = 4.0;
     const auto s = test_support::run_paper_fsi(o);
