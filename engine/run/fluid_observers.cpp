@@ -60,17 +60,21 @@ void SnapshotWriter::on_step(const FluidSolver& solver, long n) {
   if (std::binary_search(steps_.begin(), steps_.end(), n)) write(solver, n);
 }
 
-void SnapshotWriter::write(const FluidSolver& solver, long n) {
+std::string write_fluid_fields(const std::filesystem::path& folder, const FluidSolver& solver, long n) {
   char name[32];
   std::snprintf(name, sizeof(name), "fields_%06ld.vtu", n);
   const std::vector<double> velocity = solver.velocity_field();
   const Eigen::VectorXd pressure = solver.pressure();
   const std::vector<double> vorticity = solver.vorticity();
-  write_vtu(folder_ / name, solver.mesh(),
+  write_vtu(folder / name, solver.mesh(),
             {{"velocity", 2, velocity},
              {"pressure", 1, std::span<const double>(pressure.data(), static_cast<std::size_t>(pressure.size()))},
              {"vorticity", 1, vorticity}});
-  collection_.add(solver.time(), name);
+  return name;
+}
+
+void SnapshotWriter::write(const FluidSolver& solver, long n) {
+  collection_.add(solver.time(), write_fluid_fields(folder_, solver, n));
 }
 
 }  // namespace engine

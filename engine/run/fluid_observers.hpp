@@ -29,6 +29,10 @@ class SeriesRecorder : public StepObserver {
   std::string inlet_tag_, outlet_tag_;
 };
 
+// Writes velocity, pressure and vorticity of the current state to `folder`/fields_<n>.vtu
+// (n with 6 digits) and returns the file name; shared by the fluid and valve snapshot writers.
+std::string write_fluid_fields(const std::filesystem::path& folder, const FluidSolver& solver, long n);
+
 // Writes velocity, pressure and vorticity at the steps closest to the requested times
 // (fields_<step>.vtu) and lists them in fields.pvd, in `folder`.
 class SnapshotWriter : public StepObserver {

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "engine/common/errors.hpp"
+#include "engine/run/fluid_observers.hpp"
 
 namespace engine {
 
@@ -111,16 +112,9 @@ void ValveSnapshotWriter::on_step(const FsiSolver& fsi, long n) {
 
 void ValveSnapshotWriter::write(const FsiSolver& fsi, long n) {
   const FluidSolver& fluid = fsi.fluid();
-  char fields[32], surface[32];
-  std::snprintf(fields, sizeof(fields), "fields_%06ld.vtu", n);
+  const std::string fields = write_fluid_fields(folder_, fluid, n);
+  char surface[32];
   std::snprintf(surface, sizeof(surface), "surface_%06ld.vtp", n);
-  const std::vector<double> velocity = fluid.velocity_field();
-  const Eigen::VectorXd pressure = fluid.pressure();
-  const std::vector<double> vorticity = fluid.vorticity();
-  write_vtu(folder_ / fields, fluid.mesh(),
-            {{"velocity", 2, velocity},
-             {"pressure", 1, std::span<const double>(pressure.data(), static_cast<std::size_t>(pressure.size()))},
-             {"vorticity", 1, vorticity}});
   const SurfaceInterpolation& k = fsi.interpolation();
   const Eigen::VectorXd& lambda = fsi.multipliers();
   std::vector<Point> points;
