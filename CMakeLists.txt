@@ -29,6 +29,9 @@ find_package(SuiteSparseUMFPACK REQUIRED)
 
 add_subdirectory(engine)
 add_subdirectory(indices)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reports/CMakeLists.txt)
+  add_subdirectory(reports)
+endif()
 add_subdirectory(study)
 
 if(AVS_BUILD_TESTS)

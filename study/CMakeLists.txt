@@ -1,5 +1,17 @@
-# avs_study: the command-line driver `study`.
+# avs_study: the protocol reader, the case runner, the indices wiring, the summary and the ranking
+# guard (a library, so that the tests drive it), and the command-line driver `study` (main.cpp).
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+file(GLOB STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM STUDY_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(avs_study ${STUDY_SOURCES})
+target_include_directories(avs_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(avs_study PUBLIC avs_engine avs_indices nlohmann_json::nlohmann_json)
+if(TARGET avs_reports)
+  target_link_libraries(avs_study PUBLIC avs_reports)
+  target_compile_definitions(avs_study PUBLIC AVS_HAVE_REPORTS=1)
+endif()
+target_compile_definitions(avs_study PUBLIC AVS_VERSION="${PROJECT_VERSION}")
+
 add_executable(study main.cpp)
-target_link_libraries(study PRIVATE avs_engine CLI11::CLI11)
-target_compile_definitions(study PRIVATE AVS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(study PRIVATE avs_study CLI11::CLI11)
