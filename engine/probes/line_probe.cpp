@@ -6,6 +6,7 @@
 
 #include "engine/common/errors.hpp"
 #include "engine/fem/dof_layout.hpp"
+#include "engine/fem/p1_triangle.hpp"
 
 namespace engine {
 
@@ -61,6 +62,20 @@ void add_piece(const SectionNode& bottom, const SectionNode& top, SectionIntegra
     sums.kinetic_energy_flux +=
         0.5 * length * 0.5 * (node.ux * node.ux + node.uy * node.uy) * node.ux;
   }
+}
+
+// int (2 D(u) e_x) . u dy over one piece: D(u) is constant on the triangle, u linear along it.
+double strain_work_piece(const Mesh& mesh, const Eigen::VectorXd& state, int t, const SectionNode& bottom,
+                         const SectionNode& top) {
+  const P1Triangle k = P1Triangle::of(mesh, t);
+  Eigen::Matrix2d grad = Eigen::Matrix2d::Zero();  // grad(i, j) = d u_i / d x_j
+  for (int a = 0; a < 3; ++a) {
+    const int v = mesh.triangles[t][a];
+    grad.row(0) += state[dof::index(v, dof::ux)] * k.gradient[a].transpose();
+    grad.row(1) += state[dof::index(v, dof::uy)] * k.gradient[a].transpose();
+  }
+  const double mean_ux = 0.5 * (bottom.ux + top.ux), mean_uy = 0.5 * (bottom.uy + top.uy);
+  return (top.y - bottom.y) * (2.0 * grad(0, 0) * mean_ux + (grad(0, 1) + grad(1, 0)) * mean_uy);
 }
 
 }  // namespace
@@ -222,6 +237,9 @@ SectionIntegrals FieldProbe::integrate_section(const Eigen::VectorXd& state, dou
   // boundary triangle): the fields on them depend on their end points only, so each is
   // integrated once, by the first triangle met.
   std::vector<std::array<int, 2>> edges_on_line;
+  // The velocity gradient jumps across a mesh edge on the line: its strain work is the mean of
+  // the triangles on both sides (one side on the boundary).
+  std::vector<std::pair<double, int>> edge_strain_work;  // sum and count, parallel to edges_on_line
   const int b = triangle_buckets_.bucket(x);
   for (int k = triangle_buckets_.start[b]; k < triangle_buckets_.start[b + 1]; ++k) {
     const auto& triangle = mesh_.triangles[triangle_buckets_.items[k]];
@@ -240,18 +258,30 @@ SectionIntegrals FieldProbe::integrate_section(const Eigen::VectorXd& state, dou
       }
     }
     if (num_nodes < 2) continue;  // missed, or touched at one vertex
-    if (num_on_line == 2) {
-      const std::array<int, 2> key{std::min(on_line[0], on_line[1]),
-                                   std::max(on_line[0], on_line[1])};
-      if (std::find(edges_on_line.begin(), edges_on_line.end(), key) != edges_on_line.end())
-        continue;
-      edges_on_line.push_back(key);
-    }
     const auto [bottom, top] =
         std::minmax_element(nodes, nodes + num_nodes,
                             [](const SectionNode& a, const SectionNode& c) { return a.y < c.y; });
+    const int t = triangle_buckets_.items[k];
+    const double strain_work = strain_work_piece(mesh_, state, t, *bottom, *top);
+    if (num_on_line == 2) {
+      const std::array<int, 2> key{std::min(on_line[0], on_line[1]),
+                                   std::max(on_line[0], on_line[1])};
+      const auto found = std::find(edges_on_line.begin(), edges_on_line.end(), key);
+      if (found != edges_on_line.end()) {
+        auto& [sum, count] = edge_strain_work[found - edges_on_line.begin()];
+        sum += strain_work;
+        ++count;
+        continue;
+      }
+      edges_on_line.push_back(key);
+      edge_strain_work.emplace_back(strain_work, 1);
+      add_piece(*bottom, *top, sums);
+      continue;
+    }
     add_piece(*bottom, *top, sums);
+    sums.strain_work += strain_work;
   }
+  for (const auto& [sum, count] : edge_strain_work) sums.strain_work += sum / count;
   sums.mean_pressure = sums.pressure_integral / sums.width;
   return sums;
 }

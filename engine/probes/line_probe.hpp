@@ -40,6 +40,10 @@ struct SectionIntegrals {
   double momentum_flux = 0.0;        // int u_x^2 dy [cm^3/s^2]
   double kinetic_energy_flux = 0.0;  // int (|u|^2 / 2) u_x dy [cm^4/s^3]
   double pressure_work = 0.0;        // int p u_x dy [erg/(s cm)]
+  // int (2 D(u) e_x) . u dy [cm^3/s^2]: times eta, the viscous traction work through the section
+  // (the viscous part of the mechanical energy flux; D(u) is taken from the triangle the piece
+  // lies in, averaged over both sides for a mesh edge on the line).
+  double strain_work = 0.0;
 };
 
 // Probes of one fixed mesh; the state is the fluid vector of dof_layout.hpp (size 3 * vertices).

@@ -80,6 +80,9 @@ void expect_linear_integrals(const SectionIntegrals& sums, double x, double lowe
   EXPECT_NEAR(sums.pressure_work, integral(p * ux, lower, upper), 1e3 * exact);
   const Polynomial half_speed_squared = Polynomial{0.5} * (ux * ux + uy * uy);
   EXPECT_NEAR(sums.kinetic_energy_flux, integral(half_speed_squared * ux, lower, upper), exact);
+  // (2 D(u) e_x) . u = 2 du_x/dx u_x + (du_x/dy + du_y/dx) u_y, the gradient being constant.
+  const Polynomial strain = Polynomial{2.0 * linear_ux.b} * ux + Polynomial{linear_ux.c + linear_uy.b} * uy;
+  EXPECT_NEAR(sums.strain_work, integral(strain, lower, upper), exact);
 }
 
 // [0, 2] x [0, 1] with spacing h.
