@@ -1,0 +1,362 @@
+#include "study/case_indices.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <optional>
+
+#include "engine/common/errors.hpp"
+#include "engine/mesh/structured_mesher.hpp"
+#include "indices/ejection.hpp"
+#include "indices/energy_loss.hpp"
+#include "indices/orifice_area.hpp"
+#include "indices/pressure_gradient.hpp"
+#include "indices/severity.hpp"
+#include "indices/units.hpp"
+#include "study/case_setup.hpp"
+#include "study/quantities.hpp"
+#include "study/section_recorder.hpp"
+
+namespace study {
+
+namespace {
+
+using indices::Waveform;
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// The per-section waveforms of the recorded steps.
+struct SectionWaves {
+  Waveform flow_rate, mean_pressure, peak_velocity, jet_area, energy_flux;
+};
+
+std::vector<SectionWaves> split_sections(const SectionPlan& plan, const CsvTable& table) {
+  std::vector<SectionWaves> waves(plan.x.size());
+  const auto& t = table.column("t");
+  const auto& x = table.column("x");
+  const auto& q = table.column("Q");
+  const auto& p = table.column("p_mean");
+  const auto& u = table.column("u_max");
+  const auto& a = table.column("a_jet");
+  const auto& f = table.column("energy_flux");
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    const int s = find_section(plan, x[r]);
+    if (s < 0) throw engine::Error(table.file.string() + ": section x = " + engine::to_text(x[r]) + " is not in the plan");
+    SectionWaves& w = waves[s];
+    for (auto [wave, value] : {std::pair{&w.flow_rate, q[r]}, {&w.mean_pressure, p[r]}, {&w.peak_velocity, u[r]},
+                               {&w.jet_area, a[r]}, {&w.energy_flux, f[r]}}) {
+      wave->t.push_back(t[r]);
+      wave->values.push_back(value);
+    }
+  }
+  for (std::size_t s = 0; s < waves.size(); ++s)
+    if (waves[s].flow_rate.t.size() < 2)
+      throw engine::Error(table.file.string() + ": fewer than two samples at x = " + engine::to_text(plan.x[s]));
+  return waves;
+}
+
+Waveform squared(const Waveform& w) {
+  Waveform s = w;
+  for (double& v : s.values) v *= v;
+  return s;
+}
+
+// The series rows of [begin, end] as waveforms by column.
+Waveform series_wave(const CsvTable& series, const std::string& column, double begin, double end) {
+  const auto& t = series.column("t");
+  const auto& v = series.column(column);
+  Waveform w;
+  for (std::size_t r = 0; r < series.rows(); ++r) {
+    if (t[r] < begin - 1e-9 || t[r] > end + 1e-9) continue;
+    w.t.push_back(t[r]);
+    w.values.push_back(v[r]);
+  }
+  return w;
+}
+
+double trapezoid(const Waveform& w) {
+  double sum = 0;
+  for (std::size_t k = 1; k < w.t.size(); ++k) sum += 0.5 * (w.t[k] - w.t[k - 1]) * (w.values[k] + w.values[k - 1]);
+  return sum;
+}
+
+double max_of(const Waveform& w) {
+  double m = -std::numeric_limits<double>::infinity();
+  for (double v : w.values) m = std::max(m, v);
+  return m;
+}
+
+// A call of the indices library that may reject its inputs (e.g. a non-positive gradient in
+// Gorlin's square root): NaN and a warning instead of losing the whole case.
+template <class F>
+double guarded(const char* key, std::vector<std::string>& warnings, F&& f) {
+  try {
+    return f();
+  } catch (const std::exception& e) {
+    warnings.push_back(std::string(key) + ": " + e.what());
+    return nan;
+  }
+}
+
+struct Choice {
+  int ventricle, aorta, vena_contracta, doppler;
+};
+
+// Every quantity of study/quantities.hpp that depends on the sections, for one choice of them.
+std::map<std::string, double> section_quantities(const CaseConfig& config, const SectionPlan& plan,
+                                                 const std::vector<SectionWaves>& w, const Choice& c,
+                                                 const indices::Ejection& ejection, const Waveform& valve_flow,
+                                                 std::vector<std::string>& warnings) {
+  const double rho = config.fluid.rho;
+  const SectionWaves &v = w[c.ventricle], &a = w[c.aorta], &vc = w[c.vena_contracta], &d = w[c.doppler];
+  const double area_v = section_width(config, plan.x[c.ventricle]);
+  const double area_a = section_width(config, plan.x[c.aorta]);
+  std::map<std::string, double> q;
+  const auto mean_peak = [&](const Waveform& wave) { return indices::ejection_mean_and_peak(wave, ejection); };
+  const auto catheter = mean_peak(indices::catheter_gradient(v.mean_pressure, vc.mean_pressure));
+  const auto net = mean_peak(indices::net_gradient(v.mean_pressure, a.mean_pressure));
+  const auto doppler = mean_peak(indices::doppler_gradient(rho, v.peak_velocity, d.peak_velocity));
+  const auto simplified = mean_peak(indices::simplified_doppler_gradient_mmHg(d.peak_velocity));
+  q["tpg_catheter_mean"] = catheter.mean;
+  q["tpg_catheter_peak"] = catheter.peak;
+  q["tpg_net_mean"] = net.mean;
+  q["tpg_net_peak"] = net.peak;
+  q["tpg_doppler_mean"] = doppler.mean;
+  q["tpg_doppler_peak"] = doppler.peak;
+  q["tpg_simplified_mean"] = indices::units::from_mmHg(simplified.mean);
+  q["tpg_simplified_peak"] = indices::units::from_mmHg(simplified.peak);
+  const double flow_mean = indices::ejection_mean(valve_flow, ejection);
+  q["eoa_doppler"] = guarded("eoa_doppler", warnings, [&] {
+    return indices::continuity_area(area_v, indices::velocity_time_integral(v.peak_velocity, ejection),
+                                    indices::velocity_time_integral(d.peak_velocity, ejection));
+  });
+  q["eoa_gorlin_vc"] = guarded("eoa_gorlin_vc", warnings, [&] {
+    return indices::gorlin_area_cm2(flow_mean, indices::units::to_mmHg(catheter.mean));
+  });
+  q["eoa_gorlin_net"] = guarded("eoa_gorlin_net", warnings, [&] {
+    return indices::gorlin_area_cm2(flow_mean, indices::units::to_mmHg(net.mean));
+  });
+  q["eoa_true_jet"] = guarded("eoa_true_jet", warnings,
+                              [&] { return indices::true_jet_area(vc.jet_area, valve_flow, ejection); });
+  const double r = q["eoa_doppler"] / area_a;
+  q["el_garcia"] = guarded("el_garcia", warnings, [&] {
+    return indices::flow_weighted_energy_loss(indices::energy_loss_waveform(rho, d.peak_velocity, r), valve_flow,
+                                              ejection);
+  });
+  q["el_garcia_true_jet"] = guarded("el_garcia_true_jet", warnings, [&] {
+    return indices::flow_weighted_energy_loss(indices::energy_loss_waveform(rho, d.peak_velocity, vc.jet_area, area_a),
+                                              valve_flow, ejection);
+  });
+  q["elco"] = guarded("elco", warnings, [&] { return indices::energy_loss_coefficient(q["eoa_doppler"], area_a); });
+  q["pressure_recovery"] = indices::pressure_recovery(catheter.mean, net.mean);
+  // The theory is linear in V_VC^2: its ejection mean uses the mean of V_VC^2.
+  const double v_rms = std::sqrt(indices::ejection_mean(squared(d.peak_velocity), ejection));
+  q["pressure_recovery_theory"] = guarded("pressure_recovery_theory", warnings,
+                                          [&] { return indices::pressure_recovery_theory(rho, v_rms, r); });
+  q["v_vc_peak"] = indices::ejection_peak(d.peak_velocity, ejection);
+  q["v_v_peak"] = indices::ejection_peak(v.peak_velocity, ejection);
+  q["vc_x"] = plan.x[c.vena_contracta];
+  // The true energy loss: mechanical energy flux V -> A over ejection per ejected volume.
+  const double ejected = indices::ejection_integral(valve_flow, ejection);
+  q["el_true"] = (indices::ejection_integral(v.energy_flux, ejection) -
+                  indices::ejection_integral(a.energy_flux, ejection)) / ejected;
+  return q;
+}
+
+// The candidate nearest to x (the VC moved by a shift), clipped to the candidates.
+int nearest_candidate(const SectionPlan& plan, double x) {
+  int best = plan.candidates.front();
+  for (int c : plan.candidates)
+    if (std::abs(plan.x[c] - x) < std::abs(plan.x[best] - x)) best = c;
+  return best;
+}
+
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+double section_width(const CaseConfig& config, double x) {
+  const GeometryConfig& g = config.geometry;
+  const double wall = g.sinus ? g.height * engine::sinus_wall(g.sinus_start, g.sinus_length, g.sinus_amplitude)(x) : g.height;
+  return 2.0 * wall;
+}
+
+nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan, const CsvTable& sections,
+                               const CsvTable& series) {
+  using nlohmann::json;
+  const bool steady = config.time.mode == TimeMode::steady;
+  const double period = steady ? 1.0 : inlet_period(config);
+  const double t_end = steady ? 1.0 : config.time.t_end;
+  const double cycle_begin = t_end - period;
+  std::vector<std::string> warnings;
+
+  const std::vector<SectionWaves> w = split_sections(plan, sections);
+  const Waveform& valve_flow = w[plan.valve].flow_rate;
+  const indices::Ejection ejection = indices::find_ejection(valve_flow);
+  if (ejection.empty()) throw engine::Error("no forward flow through the valve section in the last cycle: no ejection, no index");
+  // The step of peak valve flow fixes the vena contracta (then held like a Doppler beam).
+  const auto peak = std::max_element(valve_flow.values.begin(), valve_flow.values.end()) - valve_flow.values.begin();
+  std::vector<double> jet_at_peak(plan.x.size());
+  for (std::size_t s = 0; s < plan.x.size(); ++s) jet_at_peak[s] = w[s].jet_area.values[peak];
+  const int vc = vena_contracta(plan, jet_at_peak, config.sections.aorta_x);
+  if (vc < 0) throw engine::Error("no forward jet downstream of the leaflet at peak flow: no vena contracta");
+
+  const Choice base{plan.ventricle, plan.aorta, vc, plan.doppler >= 0 ? plan.doppler : vc};
+  const auto values = section_quantities(config, plan, w, base, ejection, valve_flow, warnings);
+  std::vector<std::string> ignored;
+  const auto shifted = [&](double sign) {
+    const int vc_shifted = nearest_candidate(plan, plan.x[vc] + sign * plan.shift);
+    const Choice c{sign < 0 ? plan.ventricle_minus : plan.ventricle_plus, sign < 0 ? plan.aorta_minus : plan.aorta_plus,
+                   vc_shifted, plan.doppler >= 0 ? plan.doppler : vc_shifted};
+    return section_quantities(config, plan, w, c, ejection, valve_flow, ignored);
+  };
+  const auto minus = shifted(-1.0), plus = shifted(+1.0);
+
+  // Whole-domain truth and the cycle's energy balance from the series.
+  const auto cycle = [&](const std::string& column) { return series_wave(series, column, cycle_begin, t_end); };
+  const auto integral = [&](const std::string& column) { return trapezoid(cycle(column)); };
+  const auto change = [&](const std::string& column) {
+    const Waveform c = cycle(column);
+    return c.values.back() - c.values.front();
+  };
+  std::map<std::string, double> all = values;
+  all["dissipation_cycle"] = steady ? series.column("P_visc").front() : integral("P_visc");
+  const Waveform q_cycle = cycle("Q_valve");
+  double forward = 0, total = 0;
+  {
+    Waveform q_full = q_cycle;
+    for (double& v : q_full.values) v *= 2.0;  // the series holds the half channel
+    const indices::Ejection forward_flow = indices::find_ejection(q_full);
+    forward = forward_flow.empty() ? 0.0 : indices::ejection_integral(q_full, forward_flow);
+    total = trapezoid(q_full);
+  }
+  all["forward_volume"] = forward;
+  all["backward_volume"] = forward - total;
+  all["regurgitant_fraction"] = forward > 0 ? (forward - total) / forward : nan;
+  all["ejection_flow_mean"] = indices::ejection_mean(valve_flow, ejection);
+
+  json quantities = json::object();
+  for (const QuantityInfo& info : kQuantities) {
+    const std::string key(info.key);
+    const double v = all.count(key) ? all.at(key) : nan;
+    double clinical = nan;
+    if (info.clinical == "mmHg") clinical = indices::units::to_mmHg(v);
+    else if (info.clinical == "m/s") clinical = indices::units::to_m_per_s(v);
+    else if (info.clinical == "cm^2" && std::isfinite(v))
+      clinical = v / section_width(config, plan.x[plan.aorta]) * indices::units::nominal_aortic_area_cm2();
+    json entry{{"value", number(v)}, {"unit", std::string(info.unit)}, {"clinical", number(clinical)},
+               {"clinical_unit", std::string(info.clinical)}, {"minus", nullptr}, {"plus", nullptr}};
+    if (values.count(key) && key != "vc_x") {
+      entry["minus"] = number(minus.at(key));
+      entry["plus"] = number(plus.at(key));
+    }
+    quantities[key] = entry;
+  }
+
+  const double area_v = section_width(config, plan.x[plan.ventricle]);
+  const double dynamic = 0.5 * config.fluid.rho *
+                         indices::ejection_mean(squared(w[base.doppler].peak_velocity), ejection);
+  json dimensionless{{"eoa_doppler_over_av", number(all["eoa_doppler"] / area_v)},
+                     {"eoa_gorlin_vc_over_av", number(all["eoa_gorlin_vc"] / area_v)},
+                     {"eoa_gorlin_net_over_av", number(all["eoa_gorlin_net"] / area_v)},
+                     {"eoa_true_jet_over_av", number(all["eoa_true_jet"] / area_v)},
+                     {"tpg_catheter_over_dynamic", number(all["tpg_catheter_mean"] / dynamic)},
+                     {"tpg_net_over_dynamic", number(all["tpg_net_mean"] / dynamic)},
+                     {"el_garcia_over_tpg_net", number(all["el_garcia"] / all["tpg_net_mean"])},
+                     {"el_true_over_tpg_net", number(all["el_true"] / all["tpg_net_mean"])},
+                     {"simplified_over_doppler", number(all["tpg_simplified_mean"] / all["tpg_doppler_mean"])}};
+
+  const double v_jet = indices::units::to_m_per_s(all["v_vc_peak"]);
+  const auto gradient_class = indices::classify_gradient(indices::units::to_mmHg(all["tpg_doppler_mean"]), v_jet);
+  json severity{{"tpg", {{"class", indices::to_string(gradient_class.grade)}, {"reason", gradient_class.reason}}}};
+  const double eoa_cm2 = quantities["eoa_doppler"]["clinical"].is_number() ? quantities["eoa_doppler"]["clinical"].get<double>() : nan;
+  if (std::isfinite(eoa_cm2) && eoa_cm2 > 0) {
+    const auto area_class = indices::classify_area(eoa_cm2, v_jet);
+    severity["eoa"] = {{"class", indices::to_string(area_class.grade)}, {"reason", area_class.reason}};
+  } else {
+    severity["eoa"] = {{"class", "n/a"}, {"reason", "no Doppler EOA"}};
+  }
+
+  // Energy over the last cycle [erg/cm] (every term of SPEC §3).
+  json energy{{"inlet", integral("P_in")},          {"outlet", integral("P_out")},
+              {"viscous", integral("P_visc")},      {"valve", integral("P_valve")},
+              {"time", integral("D_time")},         {"pstab", integral("D_pstab")},
+              {"supg", integral("D_supg")},         {"backflow", integral("D_backflow")},
+              {"structure", integral("D_struct")},  {"clamp", integral("P_clamp")},
+              {"kinetic_change", change("E_k")},    {"structure_change", change("E_s")},
+              {"residual", integral("P_num")}};
+  // (A steady case's series holds the state twice, at t = 0 and 1: the integrals are its rates.)
+
+  // Quality flags.
+  json quality;
+  {
+    const Waveform p_in = cycle("p_in"), q_in = cycle("Q_in"), pstab = cycle("D_pstab"), p_num = cycle("P_num"),
+                   visc = cycle("P_visc"), iterations = cycle("coupling_iterations"), condition = cycle("multiplier_condition");
+    double inlet_power_max = 0;
+    for (std::size_t k = 0; k < p_in.t.size(); ++k) inlet_power_max = std::max(inlet_power_max, p_in.values[k] * q_in.values[k]);
+    double leakage = 0, residual = 0, iterations_sum = 0;
+    const double visc_max = max_of(visc);
+    for (std::size_t k = 0; k < p_in.t.size(); ++k) {
+      const double power = p_in.values[k] * q_in.values[k];
+      if (power >= 0.1 * inlet_power_max && power > 0) leakage = std::max(leakage, pstab.values[k] / power);
+      residual = std::max(residual, std::abs(p_num.values[k]) / visc_max);
+      iterations_sum += iterations.values[k];
+    }
+    quality["leakage_max"] = number(leakage);
+    quality["energy_residual_max"] = number(residual);
+    quality["coupling_iterations_max"] = max_of(iterations);
+    quality["coupling_iterations_mean"] = iterations_sum / static_cast<double>(iterations.t.size());
+    quality["multiplier_condition_max"] = number(max_of(condition));
+    // Periodicity: the last cycle against the one before (dissipation and forward volume).
+    if (!steady && cycle_begin - period > -1e-9) {
+      const Waveform previous = series_wave(series, "P_visc", cycle_begin - period, cycle_begin);
+      const double last = integral("P_visc"), before = trapezoid(previous);
+      quality["periodicity"] = number(std::abs(last - before) / std::abs(last));
+    } else {
+      quality["periodicity"] = nullptr;
+      if (!steady) warnings.push_back("one cycle only: periodicity not checked (the first cycle starts from rest)");
+    }
+    // The aorta section must sit on the pressure plateau after the recovery.
+    const auto mean_p = [&](int s) { return indices::ejection_mean(w[s].mean_pressure, ejection); };
+    const double recovery = mean_p(plan.aorta) - mean_p(vc);
+    const double further = mean_p(plan.aorta_plus) - mean_p(plan.aorta);
+    bool ok = true;
+    std::string message = "the pressure has recovered at A";
+    if (plan.aorta_plus == plan.aorta || plan.x[plan.aorta] + plan.shift >= config.geometry.length) {
+      ok = false;
+      message = "A lies within a quarter leaflet length of the outlet (the outlet condition sets the pressure there)";
+    } else if (std::abs(further) > 0.05 * std::abs(recovery)) {
+      ok = false;
+      message = "the section-mean pressure still changes by " + engine::to_text(further) + " dyn/cm^2 over the next " +
+                engine::to_text(plan.shift) + " cm after A (" + engine::to_text(100.0 * further / recovery) +
+                " % of the recovery VC -> A): A sits before the plateau";
+    }
+    if (!ok) warnings.push_back("aorta plateau: " + message);
+    quality["aorta_plateau"] = {{"ok", ok}, {"message", message}};
+    quality["warnings"] = warnings;
+  }
+
+  const auto& q_t = valve_flow.t;
+  json result{{"schema_version", 1},
+              {"last_cycle", {{"begin", cycle_begin}, {"end", t_end}}},
+              {"ejection", {{"begin", ejection.intervals.front().start}, {"end", ejection.intervals.back().end}}},
+              {"peak_flow_time", q_t[peak]},
+              {"sections",
+               {{"ventricle_x", plan.x[plan.ventricle]},
+                {"aorta_x", plan.x[plan.aorta]},
+                {"vena_contracta_x", plan.x[vc]},
+                {"doppler_x", plan.x[base.doppler]},
+                {"valve_x", plan.x[plan.valve]}}},
+              {"areas",
+               {{"ventricle", area_v},
+                {"aorta", section_width(config, plan.x[plan.aorta])},
+                {"nominal_aortic_diameter_cm", indices::units::nominal_aortic_diameter_cm}}},
+              {"quantities", quantities},
+              {"dimensionless", dimensionless},
+              {"severity", severity},
+              {"energy_cycle", energy},
+              {"quality", quality}};
+  return result;
+}
+
+}  // namespace study

@@ -1,0 +1,55 @@
+#pragma once
+// Runs one study case into its folder (docs/results.md): case.json, status.json, series.csv,
+// sections.csv, axis.csv, profiles.csv, the ParaView snapshots, then indices.json computed from
+// those files. A case that fails (divergence, non-converged coupling, a wall-time limit) ends
+// with status "failed" and the reason; nothing is thrown. With `resume`, an unfinished case of
+// the same configuration continues from its checkpoint and ends bit-identical to an
+// uninterrupted run.
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "study/case_config.hpp"
+
+namespace study {
+
+struct CaseJob {
+  std::string name;
+  std::optional<double> grade;
+  CaseConfig config;
+  nlohmann::json resolved;  // the configuration as JSON (case.json "config")
+  std::filesystem::path folder;
+};
+
+struct CaseProgress {
+  double time = 0, t_end = 0;  // simulated [s]
+  long step = 0, steps = 0;
+  double steps_per_second = 0;
+};
+
+struct CaseOutcome {
+  bool complete = false;
+  bool skipped = false;   // complete already with the same hash: nothing was run
+  bool resumed = false;   // continued from a checkpoint
+  std::string reason;     // why it failed
+  double runtime_s = 0;   // wall time of the computation (summed over restarts)
+  long steps = 0;
+};
+
+// The version the results are stamped with (the project version; a rerun with another one
+// recomputes every case).
+std::string code_version();
+// The hash of the case's computation (config + code version), as in case.json.
+std::string case_hash(const nlohmann::json& resolved);
+
+// Whether the folder holds a complete case of this configuration (status complete, same hash,
+// every file present): a rerun skips it.
+bool case_is_complete(const CaseJob& job);
+
+using ProgressSink = std::function<void(const CaseProgress&)>;
+CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress = {});
+
+}  // namespace study

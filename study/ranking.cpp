@@ -1,0 +1,88 @@
+#include "study/ranking.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "engine/common/errors.hpp"
+
+namespace study {
+
+namespace {
+
+std::vector<double> ranks(const std::vector<double>& v) {
+  std::vector<std::size_t> order(v.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return v[i] < v[j]; });
+  std::vector<double> r(v.size());
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i;
+    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
+    for (std::size_t k = i; k <= j; ++k) r[order[k]] = 0.5 * static_cast<double>(i + j) + 1.0;
+    i = j + 1;
+  }
+  return r;
+}
+
+}  // namespace
+
+std::optional<double> spearman(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size() || a.size() < 3) return std::nullopt;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!std::isfinite(a[i]) || !std::isfinite(b[i])) return std::nullopt;
+  const std::vector<double> ra = ranks(a), rb = ranks(b);
+  const double n = static_cast<double>(a.size());
+  const double mean = (n + 1.0) / 2.0;
+  double sab = 0, saa = 0, sbb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    sab += (ra[i] - mean) * (rb[i] - mean);
+    saa += (ra[i] - mean) * (ra[i] - mean);
+    sbb += (rb[i] - mean) * (rb[i] - mean);
+  }
+  if (saa == 0 || sbb == 0) return std::nullopt;
+  return sab / std::sqrt(saa * sbb);
+}
+
+RankingResult evaluate_ranking(const RankingCheck& check, const std::vector<CaseValues>& cases) {
+  RankingResult r;
+  r.check = check;
+  std::vector<const CaseValues*> chosen;
+  for (const std::string& name : check.cases) {
+    const auto found = std::find_if(cases.begin(), cases.end(), [&](const CaseValues& c) { return c.name == name; });
+    if (found == cases.end() || !found->complete) {
+      r.broken.push_back("case " + name + " did not complete");
+      continue;
+    }
+    chosen.push_back(&*found);
+  }
+  std::stable_sort(chosen.begin(), chosen.end(), [](const CaseValues* a, const CaseValues* b) { return *a->grade < *b->grade; });
+  std::vector<double> truth;
+  for (const CaseValues* c : chosen) {
+    r.cases.push_back(c->name);
+    r.grades.push_back(*c->grade);
+    const auto value = c->quantities.find(check.quantity);
+    r.values.push_back(value == c->quantities.end() ? NAN : value->second);
+    const auto el = c->quantities.find("el_true");
+    truth.push_back(el == c->quantities.end() ? NAN : el->second);
+    if (!std::isfinite(r.values.back())) r.broken.push_back(check.quantity + " undefined for case " + c->name);
+  }
+  const double sign = check.expected == Direction::increasing ? 1.0 : -1.0;
+  for (std::size_t k = 0; k + 1 < r.values.size(); ++k) {
+    const double a = r.values[k], b = r.values[k + 1];
+    if (!std::isfinite(a) || !std::isfinite(b) || r.grades[k] == r.grades[k + 1]) continue;
+    const double step = sign * (b - a);
+    if (!(step > check.tie_tolerance * std::max(std::abs(a), std::abs(b)))) {
+      r.broken.push_back(check.quantity + ": " + r.cases[k] + " (grade " + engine::to_text(r.grades[k]) + ") = " +
+                         engine::to_text(a) + " -> " + r.cases[k + 1] + " (grade " + engine::to_text(r.grades[k + 1]) +
+                         ") = " + engine::to_text(b) + ", expected " +
+                         (sign > 0 ? "an increase" : "a decrease") + " beyond " +
+                         engine::to_text(100.0 * check.tie_tolerance) + " %");
+    }
+  }
+  r.monotone = r.broken.empty() && r.values.size() >= 2;
+  if (r.values.size() < 2 && r.broken.empty()) r.broken.push_back(check.quantity + ": fewer than two complete cases");
+  r.spearman_el_true = spearman(r.values, truth);
+  return r;
+}
+
+}  // namespace study

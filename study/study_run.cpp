@@ -1,0 +1,284 @@
+#include "study/study_run.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <deque>
+#include <map>
+#include <string>
+
+#include "engine/common/errors.hpp"
+#include "study/case_runner.hpp"
+#include "study/json_io.hpp"
+#include "study/summary.hpp"
+#if AVS_HAVE_REPORTS
+#include "reports/report.hpp"
+#endif
+
+namespace study {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+volatile std::sig_atomic_t g_interrupted = 0;
+void on_interrupt(int signal) { g_interrupted = signal; }
+
+// A worker: one forked process running one case, reporting progress lines through a pipe.
+struct Worker {
+  pid_t pid = -1;
+  int fd = -1;
+  std::size_t job = 0;
+  Clock::time_point start;
+  CaseProgress progress;
+  std::string buffer;
+};
+
+std::string format_duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "--:--";
+  const long s = std::lround(seconds);
+  char text[32];
+  if (s >= 3600) std::snprintf(text, sizeof(text), "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
+  else std::snprintf(text, sizeof(text), "%02ld:%02ld", s / 60, s % 60);
+  return text;
+}
+
+std::string progress_line(const std::string& name, const CaseProgress& p) {
+  char text[256];
+  const double eta = p.steps_per_second > 0 ? (p.steps - p.step) / p.steps_per_second : NAN;
+  std::snprintf(text, sizeof(text), "%-22s t = %7.3f / %.3f s  step %6ld / %ld  %6.1f steps/s  ETA %s", name.c_str(),
+                p.time, p.t_end, p.step, p.steps, p.steps_per_second, format_duration(eta).c_str());
+  return text;
+}
+
+// The child's side: run the case, send progress, exit with 0 (complete) or 1.
+[[noreturn]] void worker_main(const CaseJob& job, int fd) {
+  signal(SIGINT, SIG_DFL);
+  signal(SIGTERM, SIG_DFL);
+  const CaseOutcome outcome = run_case(job, [fd](const CaseProgress& p) {
+    char line[160];
+    const int n = std::snprintf(line, sizeof(line), "P %.17g %.17g %ld %ld %.17g\n", p.time, p.t_end, p.step, p.steps,
+                                p.steps_per_second);
+    if (write(fd, line, n) < 0) { /* the parent is gone: keep computing, the files tell */
+    }
+  });
+  close(fd);
+  _exit(outcome.complete ? 0 : 1);
+}
+
+// A worker that died without writing its final status (a crash, a kill): mark it failed.
+void mark_dead(const CaseJob& job, const std::string& reason) {
+  try {
+    json status = read_json_file(job.folder / "status.json");
+    if (status.value("status", "") != "running") return;
+    status["status"] = "failed";
+    status["reason"] = reason;
+    write_json_atomically(job.folder / "status.json", status);
+  } catch (const std::exception&) {
+  }
+}
+
+int exit_code(const StudySummary& s) { return !s.all_complete ? 1 : (!s.guard_passed ? 3 : 0); }
+
+void print_verdict(const StudySummary& s) {
+  std::printf("\nranking guard (expected direction against the grade; Spearman with el_true):\n");
+  for (const RankingResult& r : s.rankings) {
+    std::string order;
+    for (std::size_t k = 0; k < r.cases.size(); ++k) order += (k ? " < " : "") + r.cases[k];
+    std::printf("  %-26s %-10s %-6s rho = %5s   [%s]\n", r.check.quantity.c_str(),
+                r.check.expected == Direction::increasing ? "increasing" : "decreasing",
+                r.monotone ? "ok" : "BROKEN",
+                r.spearman_el_true ? engine::to_text(std::round(*r.spearman_el_true * 100) / 100).c_str() : "n/a",
+                order.c_str());
+    for (const std::string& b : r.broken) std::printf("      broken: %s\n", b.c_str());
+  }
+  std::printf("guard: %s\n", s.guard_passed ? "every ranking holds" : "BROKEN rankings (exit code 3)");
+}
+
+void write_report(const fs::path& output, bool quiet) {
+#if AVS_HAVE_REPORTS
+  const reports::ReportStats stats = reports::write_report(output);
+  if (!quiet)
+    std::printf("report: %s (%d pages, %d images, %.1f s)\n", (output / "report" / "index.html").string().c_str(),
+                stats.pages, stats.images, stats.seconds);
+#else
+  (void)output;
+  (void)quiet;
+#endif
+}
+
+}  // namespace
+
+int run_study(const Protocol& protocol, const fs::path& protocol_file, const StudyOptions& options) {
+  const auto study_start = Clock::now();
+  fs::create_directories(options.output);
+  write_json_atomically(options.output / "protocol.json", protocol.source);
+  std::vector<CaseJob> jobs;
+  for (const CaseSpec& c : protocol.cases) jobs.push_back({c.name, c.grade, c.config, c.resolved, options.output / c.name});
+
+  const bool terminal = isatty(STDOUT_FILENO) && !options.quiet;
+  const auto say = [&](const std::string& line) {
+    if (!options.quiet) {
+      std::printf("%s\n", line.c_str());
+      std::fflush(stdout);
+    }
+  };
+  say("study " + protocol.name + ": " + std::to_string(jobs.size()) + " cases, " + std::to_string(options.jobs) +
+      " workers -> " + options.output.string());
+
+  std::deque<std::size_t> queue;
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    if (case_is_complete(jobs[j])) say("  " + jobs[j].name + ": complete, same configuration and code: skipped");
+    else queue.push_back(j);
+  }
+
+  struct sigaction action {};
+  action.sa_handler = on_interrupt;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+
+  std::vector<Worker> running;
+  double case_seconds = 0;
+  auto last_log = Clock::now();
+  int drawn_lines = 0;
+  while ((!queue.empty() || !running.empty())) {
+    while (!g_interrupted && !queue.empty() && static_cast<int>(running.size()) < options.jobs) {
+      const std::size_t j = queue.front();
+      queue.pop_front();
+      int fds[2];
+      if (pipe(fds) != 0) throw engine::Error(std::string("pipe: ") + std::strerror(errno));
+      std::fflush(nullptr);
+      const pid_t pid = fork();
+      if (pid < 0) throw engine::Error(std::string("fork: ") + std::strerror(errno));
+      if (pid == 0) {
+        close(fds[0]);
+        for (const Worker& w : running) close(w.fd);
+        worker_main(jobs[j], fds[1]);
+      }
+      close(fds[1]);
+      Worker w;
+      w.pid = pid;
+      w.fd = fds[0];
+      w.job = j;
+      w.start = Clock::now();
+      running.push_back(w);
+      if (!terminal) say("  " + jobs[j].name + ": started");
+    }
+    if (g_interrupted) {
+      for (const Worker& w : running) kill(w.pid, SIGTERM);
+    }
+    std::vector<pollfd> fds;
+    for (const Worker& w : running) fds.push_back({w.fd, POLLIN, 0});
+    poll(fds.data(), fds.size(), 500);
+    for (std::size_t k = 0; k < running.size(); ++k) {
+      if (!(fds[k].revents & (POLLIN | POLLHUP))) continue;
+      char buffer[4096];
+      const ssize_t n = read(running[k].fd, buffer, sizeof(buffer));
+      if (n > 0) running[k].buffer.append(buffer, n);
+      std::size_t newline;
+      while ((newline = running[k].buffer.find('\n')) != std::string::npos) {
+        const std::string line = running[k].buffer.substr(0, newline);
+        running[k].buffer.erase(0, newline + 1);
+        CaseProgress p;
+        if (std::sscanf(line.c_str(), "P %lf %lf %ld %ld %lf", &p.time, &p.t_end, &p.step, &p.steps,
+                        &p.steps_per_second) == 5)
+          running[k].progress = p;
+      }
+    }
+    // Finished workers, and hung ones past their wall-time limit (+ a minute of grace: the case
+    // itself stops cleanly at its limit after a step; this catches a step that never ends).
+    std::vector<std::string> finished_lines;
+    for (std::size_t k = 0; k < running.size();) {
+      Worker& w = running[k];
+      const CaseJob& job = jobs[w.job];
+      const double elapsed = std::chrono::duration<double>(Clock::now() - w.start).count();
+      if (elapsed > job.config.limits.wall_time_s + 60.0) kill(w.pid, SIGKILL);
+      int status = 0;
+      if (waitpid(w.pid, &status, WNOHANG) != w.pid) {
+        ++k;
+        continue;
+      }
+      close(w.fd);
+      case_seconds += elapsed;
+      std::string line = "  " + job.name + ": ";
+      if (WIFSIGNALED(status)) {
+        const int sig = WTERMSIG(status);
+        const std::string reason = sig == SIGKILL && elapsed > job.config.limits.wall_time_s
+                                       ? "killed: no step finished within the wall-time limit limits.wall_time_s = " +
+                                             engine::to_text(job.config.limits.wall_time_s) + " s"
+                                       : std::string("worker terminated by signal ") + strsignal(sig);
+        if (!g_interrupted) mark_dead(job, reason);
+        line += g_interrupted ? "interrupted (resumes from its checkpoint on a rerun)" : "FAILED: " + reason;
+      } else {
+        try {
+          const json s = read_json_file(job.folder / "status.json");
+          line += s.value("status", "?") == "complete"
+                      ? "complete in " + format_duration(s.value("runtime_s", 0.0))
+                      : "FAILED: " + s.value("reason", std::string("?"));
+        } catch (const std::exception& e) {
+          line += std::string("FAILED: ") + e.what();
+        }
+      }
+      finished_lines.push_back(line);
+      running.erase(running.begin() + static_cast<long>(k));
+    }
+    if (terminal) {
+      // Redraw the live block: finished lines scroll above it.
+      for (int i = 0; i < drawn_lines; ++i) std::printf("\033[1A\033[2K");
+      for (const std::string& l : finished_lines) std::printf("%s\n", l.c_str());
+      drawn_lines = 0;
+      for (const Worker& w : running) {
+        std::printf("  %s\n", progress_line(jobs[w.job].name, w.progress).c_str());
+        ++drawn_lines;
+      }
+      std::fflush(stdout);
+    } else {
+      for (const std::string& l : finished_lines) say(l);
+      if (!options.quiet && std::chrono::duration<double>(Clock::now() - last_log).count() > 10.0) {
+        last_log = Clock::now();
+        for (const Worker& w : running) say("  " + progress_line(jobs[w.job].name, w.progress));
+      }
+    }
+  }
+  if (g_interrupted) {
+    say("interrupted: finished cases are kept, unfinished ones resume from their checkpoints on a rerun");
+    return 130;
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - study_start).count();
+  StudySummary summary = summarise_study(protocol, protocol_file, options.output);
+  summary.json["run"] = {{"wall_s", wall}, {"jobs", options.jobs}, {"worker_seconds", case_seconds}};
+  write_summary(summary, options.output);
+  if (!options.quiet) {
+    char line[200];
+    std::snprintf(line, sizeof(line), "wall time %.1f s, worker time %.1f s, %d workers: parallel efficiency %.2f", wall,
+                  case_seconds, options.jobs, wall > 0 ? case_seconds / wall / options.jobs : 0.0);
+    say(line);
+    print_verdict(summary);
+  }
+  if (options.report) write_report(options.output, options.quiet);
+  return exit_code(summary);
+}
+
+int rebuild_report(const fs::path& output, bool quiet) {
+  const json source = read_json_file(output / "protocol.json");
+  const json previous = read_json_file(output / "summary.json");
+  const std::string file = previous.at("protocol").value("file", "");
+  const Protocol protocol = parse_protocol(source, previous.at("protocol").value("name", "study"));
+  StudySummary summary = summarise_study(protocol, file, output);
+  if (previous.contains("run")) summary.json["run"] = previous["run"];
+  write_summary(summary, output);
+  if (!quiet) print_verdict(summary);
+  write_report(output, quiet);
+  return exit_code(summary);
+}
+
+}  // namespace study

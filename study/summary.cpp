@@ -1,0 +1,134 @@
+#include "study/summary.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "engine/io/atomic_file.hpp"
+#include "study/case_runner.hpp"
+#include "study/json_io.hpp"
+#include "study/quantities.hpp"
+
+namespace study {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+double as_number(const json& v) { return v.is_number() ? v.get<double>() : NAN; }
+
+std::string csv_text(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string quoted = "\"";
+  for (char c : s) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+std::string csv_number(const json& v) {
+  if (!v.is_number()) return "nan";
+  std::ostringstream out;
+  out.precision(17);
+  out << v.get<double>();
+  return out.str();
+}
+
+}  // namespace
+
+StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_file, const fs::path& output) {
+  StudySummary s;
+  json cases = json::array();
+  std::vector<CaseValues> values;
+  for (const CaseSpec& spec : protocol.cases) {
+    const fs::path folder = output / spec.name;
+    json entry{{"name", spec.name}, {"grade", spec.grade ? json(*spec.grade) : json(nullptr)},
+               {"directory", spec.name}, {"status", "missing"}, {"reason", "not run"}, {"runtime_s", nullptr}};
+    CaseValues v{spec.name, spec.grade, false, {}};
+    try {
+      const json status = read_json_file(folder / "status.json");
+      entry["status"] = status.value("status", "missing");
+      entry["reason"] = status.value("reason", "");
+      entry["runtime_s"] = status.value("runtime_s", 0.0);
+      const bool current = status.value("config_hash", "") == case_hash(spec.resolved);
+      if (!current) {
+        entry["status"] = "stale";
+        entry["reason"] = "the case folder holds another configuration or code version";
+      }
+      if (entry["status"] == "complete") {
+        const json indices = read_json_file(folder / "indices.json");
+        json quantities = json::object(), clinical = json::object();
+        for (const auto& [key, q] : indices.at("quantities").items()) {
+          quantities[key] = q.at("value");
+          clinical[key] = q.at("clinical");
+          v.quantities[key] = as_number(q.at("value"));
+        }
+        entry["quantities"] = quantities;
+        entry["clinical"] = clinical;
+        entry["severity"] = indices.at("severity");
+        entry["quality"] = indices.at("quality");
+        v.complete = true;
+      }
+    } catch (const std::exception& e) {
+      entry["status"] = "missing";
+      entry["reason"] = e.what();
+    }
+    if (!v.complete) s.all_complete = false;
+    cases.push_back(entry);
+    values.push_back(std::move(v));
+  }
+  json rankings = json::array(), broken = json::array();
+  for (const RankingCheck& check : protocol.checks) {
+    RankingResult r = evaluate_ranking(check, values);
+    rankings.push_back({{"quantity", check.quantity},
+                        {"expected", check.expected == Direction::increasing ? "increasing" : "decreasing"},
+                        {"tie_tolerance", check.tie_tolerance},
+                        {"cases", r.cases},
+                        {"grades", r.grades},
+                        {"values", [&] {
+                           json a = json::array();
+                           for (double x : r.values) a.push_back(std::isfinite(x) ? json(x) : json(nullptr));
+                           return a;
+                         }()},
+                        {"monotone", r.monotone},
+                        {"spearman_el_true", r.spearman_el_true ? json(*r.spearman_el_true) : json(nullptr)},
+                        {"broken", r.broken}});
+    if (!r.monotone) {
+      s.guard_passed = false;
+      broken.push_back(check.quantity);
+    }
+    s.rankings.push_back(std::move(r));
+  }
+  s.json = {{"schema_version", 1},
+            {"code_version", code_version()},
+            {"protocol", {{"name", protocol.name}, {"description", protocol.description}, {"file", protocol_file.string()}}},
+            {"cases", cases},
+            {"rankings", rankings},
+            {"guard", {{"passed", s.guard_passed}, {"broken", broken}}}};
+  return s;
+}
+
+void write_summary(const StudySummary& summary, const fs::path& output) {
+  write_json_atomically(output / "summary.json", summary.json);
+  static const char* const quality_keys[] = {"leakage_max", "energy_residual_max", "coupling_iterations_max",
+                                             "periodicity"};
+  engine::write_file_atomically(output / "summary.csv", [&](std::ostream& out) {
+    out << "case,grade,status,runtime_s";
+    for (const QuantityInfo& q : kQuantities) out << ',' << q.key;
+    out << ",severity_tpg,severity_eoa";
+    for (const char* k : quality_keys) out << ',' << k;
+    out << ",reason\n";
+    for (const json& c : summary.json.at("cases")) {
+      out << csv_text(c.at("name").get<std::string>()) << ',' << csv_number(c.at("grade")) << ','
+          << c.at("status").get<std::string>() << ',' << csv_number(c.at("runtime_s"));
+      const json quantities = c.value("quantities", json::object());
+      for (const QuantityInfo& q : kQuantities) out << ',' << csv_number(quantities.value(std::string(q.key), json()));
+      const json severity = c.value("severity", json::object());
+      for (const char* k : {"tpg", "eoa"})
+        out << ',' << csv_text(severity.contains(k) ? severity[k].value("class", "") : std::string());
+      const json quality = c.value("quality", json::object());
+      for (const char* k : quality_keys) out << ',' << csv_number(quality.value(k, json()));
+      out << ',' << csv_text(c.at("reason").get<std::string>()) << '\n';
+    }
+  });
+}
+
+}  // namespace study
