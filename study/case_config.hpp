@@ -13,12 +13,14 @@ struct GeometryConfig {
   double height = 1.0;   // half-channel height [cm] (axis y = 0, wall y = height)
   bool sinus = false;    // the aortic-sinus bulge of Test 2 (SPEC §5)
   double sinus_start = 2.0, sinus_length = 1.6, sinus_amplitude = 0.35;  // x_s, l_s, a [cm]
+  bool operator==(const GeometryConfig&) const = default;
 };
 
 struct MeshConfig {
   double h = 1.0 / 32.0;  // nominal cell size [cm]
   // Optional graded refinement in x: cells of h / refinement on [begin, end] (0 = none).
   double refine_begin = 0.0, refine_end = 0.0, refinement = 1.0;
+  bool operator==(const MeshConfig&) const = default;
 };
 
 struct FluidConfig {
@@ -28,6 +30,7 @@ struct FluidConfig {
   bool supg = true;
   double pressure_stabilisation = 0.01;  // Brezzi–Pitkäranta alpha [1]
   int refactorisation_interval = 10;     // fluid-only runs: LU every k steps (1 = every step)
+  bool operator==(const FluidConfig&) const = default;
 };
 
 enum class InletKind { paper_pulse, constant };
@@ -38,6 +41,7 @@ struct InletConfig {
   double t1 = 0.3, t2 = 0.4, t3 = 0.7, t4 = 0.8;  // pulse phases [s]; t4 is the period
   double pressure = 500.0;                    // constant inlet pressure [dyn/cm^2] (kind constant)
   double outlet_pressure = 0.0;               // [dyn/cm^2]
+  bool operator==(const InletConfig&) const = default;
 };
 
 enum class ValveMode { none, free, fixed, prescribed };
@@ -53,6 +57,7 @@ struct ValveConfig {
   double fixed_deg = 90.0;   // angle of a fixed leaflet [deg]
   // prescribed: θ(t) piecewise linear through (times[i], angles[i]), periodic with the last time.
   std::vector<double> prescribed_times, prescribed_deg;
+  bool operator==(const ValveConfig&) const = default;
 };
 
 enum class CouplingSchemeKind { implicit, geometry_explicit };
@@ -65,6 +70,7 @@ struct CouplingConfig {
   double tolerance = 1e-6;     // relative fixed-point tolerance on ω [1]
   double absolute_tolerance = 1e-8;  // absolute tolerance on ω [rad/s]
   int max_iterations = 50;
+  bool operator==(const CouplingConfig&) const = default;
 };
 
 enum class TimeMode { transient, steady };
@@ -74,6 +80,7 @@ struct TimeConfig {
   double dt = 1e-3;   // [s]
   int cycles = 5;     // simulated periods of the inlet pulse (t_end = cycles * t4)
   double t_end = 0.0; // [s] derived = cycles * t4 (for a constant inlet: given)
+  bool operator==(const TimeConfig&) const = default;
 };
 
 struct SectionsConfig {
@@ -82,15 +89,18 @@ struct SectionsConfig {
   std::optional<double> doppler_x;  // Doppler sample volume; empty: at the vena contracta
   double spacing = 0.05;     // spacing of the vena-contracta candidate sections [cm]
   int samples = 0;           // points per section profile; 0: 4 per cell (4 / h + 1)
+  bool operator==(const SectionsConfig&) const = default;
 };
 
 struct OutputConfig {
   std::vector<double> snapshot_times;  // [s]; fields + leaflet written at the nearest steps
   long checkpoint_every = 200;         // steps between checkpoints (0: none)
+  bool operator==(const OutputConfig&) const = default;
 };
 
 struct LimitsConfig {
   double wall_time_s = 3600.0;  // a case running longer fails with this reason
+  bool operator==(const LimitsConfig&) const = default;
 };
 
 struct CaseConfig {
@@ -104,6 +114,7 @@ struct CaseConfig {
   SectionsConfig sections;
   OutputConfig output;
   LimitsConfig limits;
+  bool operator==(const CaseConfig&) const = default;
 };
 
 }  // namespace study

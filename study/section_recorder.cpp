@@ -15,7 +15,7 @@ namespace {
 std::unique_ptr<engine::CsvWriter> open_csv(const std::filesystem::path& file, std::vector<engine::CsvColumn> columns,
                                             long resume_step) {
   return std::make_unique<engine::CsvWriter>(file, std::move(columns),
-                                             resume_step > 0 ? engine::CsvMode::resume : engine::CsvMode::create,
+                                             resume_step > 0 ? engine::CsvMode::resume_sparse : engine::CsvMode::create,
                                              static_cast<double>(resume_step));
 }
 

@@ -26,6 +26,14 @@ UmfpackLu::~UmfpackLu() {
   if (symbolic_) umfpack_di_free_symbolic(&symbolic_);
 }
 
+void UmfpackLu::reset() {
+  if (numeric_) umfpack_di_free_numeric(&numeric_);
+  if (symbolic_) umfpack_di_free_symbolic(&symbolic_);
+  numeric_ = nullptr;
+  symbolic_ = nullptr;
+  factorised_ = SparseMatrix();
+}
+
 bool UmfpackLu::symbolic_matches(const SparseMatrix& a) const {
   if (!symbolic_ || a.rows() != factorised_.rows() || a.nonZeros() != factorised_.nonZeros()) return false;
   return std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.cols() + 1, factorised_.outerIndexPtr()) &&

@@ -24,6 +24,10 @@ class UmfpackLu {
   // solve for the factorised matrix and a preconditioner for a later one.
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
   bool factorised() const { return numeric_ != nullptr; }
+  // Drops the factors and the symbolic analysis: the next factorise() starts from scratch, as in
+  // a fresh object (a checkpoint refresh, so a restarted run and an uninterrupted one factorise
+  // the same matrix with the same analysis).
+  void reset();
   long symbolic_analyses() const { return symbolic_analyses_; }
   Eigen::Index size() const { return factorised_.rows(); }
 

@@ -15,8 +15,9 @@ enum class ViscousForm {
 };
 
 // How each step's linear system is solved. interval 1: a fresh LU factorisation every step.
-// interval k > 1: factorise on steps 1, k+1, 2k+1, ... (tied to the step index, so a restart at a
-// multiple of k reproduces the run bit for bit) and in between solve by GMRES preconditioned
+// interval k > 1: factorise on steps 1, k+1, 2k+1, ... (tied to the step index; a checkpoint adds
+// a refresh at the step after it, FluidSolver::request_refactorisation, so a restart reproduces the
+// run bit for bit) and in between solve by GMRES preconditioned
 // with the last factorisation, falling back to a fresh factorisation if GMRES does not converge.
 struct LinearSolverParams {
   int refactorisation_interval = 10;  // measured 3.4x faster than 1 at equal results (docs/performance.md)

@@ -1,5 +1,6 @@
 #include "engine/fluid/fluid_solver.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -236,6 +237,35 @@ Eigen::VectorXd FluidSolver::solve(const Eigen::VectorXd& rhs) {
   ++counts_.direct_solves;
   times_.solve += seconds_since(start);
   return x;
+}
+
+std::vector<double> FluidSolver::checkpoint_data() const {
+  std::vector<double> data;
+  data.reserve(static_cast<std::size_t>(state_.size()) + 2);
+  data.push_back(time_);
+  data.push_back(static_cast<double>(steps_));
+  data.insert(data.end(), state_.data(), state_.data() + state_.size());
+  return data;
+}
+
+void FluidSolver::restore_checkpoint_data(std::span<const double> data) {
+  const std::size_t expected = static_cast<std::size_t>(state_.size()) + 2;
+  if (data.size() != expected)
+    throw InvalidInput("fluid checkpoint size", std::to_string(data.size()),
+                       "expected " + std::to_string(expected) + " (time, steps and 3 values per vertex of a " +
+                           std::to_string(mesh_.num_vertices()) + "-vertex mesh)");
+  const double steps = data[1];
+  if (!(steps >= 0.0 && steps <= 9.0e15 && steps == std::floor(steps)))
+    throw InvalidInput("fluid checkpoint steps", to_text(steps), "must be a non-negative integer");
+  if (!std::isfinite(data[0])) throw InvalidInput("fluid checkpoint time", to_text(data[0]), "must be finite");
+  time_ = data[0];
+  steps_ = static_cast<long>(steps);
+  std::copy(data.begin() + 2, data.end(), state_.data());
+}
+
+void FluidSolver::request_refactorisation() {
+  lu_.reset();
+  factorisation_is_current_ = false;
 }
 
 bool FluidSolver::refactorises_at(long n) const {

@@ -3,6 +3,7 @@
 // step is assemble (A(u^n), b) -> factorise -> solve -> accept (checks, energy budget). The steps
 // are public so that an embedded-surface constraint can be solved around the same factorisation.
 #include <Eigen/Core>
+#include <span>
 #include <vector>
 
 #include "engine/fem/block_pattern.hpp"
@@ -97,6 +98,20 @@ class FluidSolver {
   const PhaseTimes& phase_times() const { return times_; }
   const SolverCounts& solver_counts() const { return counts_; }
   long steps_taken() const { return steps_; }
+
+  // --- Checkpoint / restart (engine/run/checkpoint.hpp) ---
+  // Everything the next step reads from the previous ones: {time, steps taken, state (u^n, p^n)
+  // interleaved}. The matrix, right-hand side, Dirichlet reactions and energy budget are rebuilt
+  // by every step from these; the LU factors are not saved (see request_refactorisation).
+  std::vector<double> checkpoint_data() const;
+  // Inverse of checkpoint_data (bit for bit). Throws InvalidInput if the size does not match
+  // this mesh (3 values per vertex + 2) or the step count is not a non-negative integer.
+  void restore_checkpoint_data(std::span<const double> data);
+  // Drops the LU factors (and UMFPACK's symbolic analysis): the next step factorises afresh
+  // whatever refactorises_at says, then follows the step-index schedule again. A checkpoint
+  // writer calls it after writing, so that the run that goes on and the run restarted from the
+  // checkpoint (which has no factors) solve every later step with the same factors.
+  void request_refactorisation();
 
  private:
   struct DirichletDof {

@@ -123,6 +123,11 @@ ConstrainedSolution ConstrainedSolver::solve(const FluidSolver& fluid, const Sur
   return split(fluid, k, solve_augmented(rhs));
 }
 
+void ConstrainedSolver::request_refactorisation() {
+  lu_.reset();
+  factorisation_is_current_ = false;
+}
+
 const ConstrainedSolverCounts& ConstrainedSolver::counts() const {
   counts_.symbolic_analyses = lu_.symbolic_analyses();
   return counts_;

@@ -49,6 +49,9 @@ class ConstrainedSolver {
   ConstrainedSolution split(const FluidSolver& fluid, const SurfaceInterpolation& k, const Eigen::VectorXd& x) const;
 
   const ConstrainedSolverCounts& counts() const;
+  // Drops the factors and the symbolic analysis: the next prepare() factorises afresh (see
+  // FluidSolver::request_refactorisation).
+  void request_refactorisation();
 
  private:
   void build(const FluidSolver& fluid, const SurfaceInterpolation& k);

@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <algorithm>
+#include <iterator>
 #include <set>
 #include <system_error>
 
@@ -63,9 +65,18 @@ std::string errno_text(int error) {
 
 }  // namespace
 
-CsvWriter::CsvWriter(std::filesystem::path file, std::vector<CsvColumn> columns)
+CsvWriter::CsvWriter(std::filesystem::path file, std::vector<CsvColumn> columns, CsvMode mode, double resume_after)
     : file_(std::move(file)), partial_(file_.string() + ".partial"), columns_(std::move(columns)) {
   validate(file_, columns_);
+  std::string header;
+  for (std::size_t column = 0; column < columns_.size(); ++column) {
+    if (column > 0) header += ',';
+    header += columns_[column].name + " [" + columns_[column].unit + "]";
+  }
+  if (mode == CsvMode::resume || mode == CsvMode::resume_sparse) {
+    resume(header, resume_after, mode == CsvMode::resume);
+    return;
+  }
   if (file_.has_parent_path()) {
     std::error_code error;
     std::filesystem::create_directories(file_.parent_path(), error);
@@ -78,13 +89,48 @@ CsvWriter::CsvWriter(std::filesystem::path file, std::vector<CsvColumn> columns)
   out_.open(partial_, std::ios::out | std::ios::trunc | std::ios::binary);
   if (!out_) throw Error("cannot write " + partial_.string() + ": " + errno_text(errno));
 
-  std::string header;
-  for (std::size_t column = 0; column < columns_.size(); ++column) {
-    if (column > 0) header += ',';
-    header += columns_[column].name + " [" + columns_[column].unit + "]";
-  }
   header += '\n';
   out_ << header;
+  out_.flush();
+  if (!out_) throw Error("cannot write " + partial_.string() + ": " + errno_text(errno));
+}
+
+void CsvWriter::resume(const std::string& header, double resume_after, bool require_record) {
+  const std::string where = "cannot resume " + file_.string() + " after " + to_text(resume_after) + ": ";
+  std::string text;
+  {
+    errno = 0;
+    std::ifstream in(partial_, std::ios::binary);
+    if (!in) throw Error(where + partial_.string() + " cannot be opened: " + errno_text(errno));
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (in.bad()) throw Error(where + "reading " + partial_.string() + " failed");
+  }
+  const std::size_t header_end = text.find('\n');
+  if (header_end == std::string::npos || text.compare(0, header_end, header) != 0)
+    throw Error(where + "the header of " + partial_.string() + " differs from this series' header \"" + header + "\"");
+  std::size_t position = header_end + 1, keep = position;
+  bool found = false;
+  for (long line = 2; position < text.size(); ++line) {
+    const std::size_t end = text.find('\n', position);
+    if (end == std::string::npos) break;  // a torn last line: the process died while writing it
+    const std::size_t field_end = std::min(end, text.find(',', position));
+    double key = 0.0;
+    const auto parsed = std::from_chars(text.data() + position, text.data() + field_end, key);
+    if (parsed.ec != std::errc() || parsed.ptr != text.data() + field_end)
+      throw Error(where + partial_.string() + ":" + std::to_string(line) + ": the first value \"" +
+                  text.substr(position, field_end - position) + "\" is not a number");
+    if (key > resume_after) break;
+    if (key == resume_after) found = true;
+    keep = end + 1;
+    position = end + 1;
+  }
+  if (!found && require_record) throw Error(where + partial_.string() + " has no record at " + to_text(resume_after));
+  std::error_code error;
+  std::filesystem::resize_file(partial_, keep, error);
+  if (error) throw Error(where + "cannot truncate " + partial_.string() + ": " + error.message());
+  errno = 0;
+  out_.open(partial_, std::ios::out | std::ios::app | std::ios::binary);
+  if (!out_) throw Error("cannot write " + partial_.string() + ": " + errno_text(errno));
 }
 
 CsvWriter::~CsvWriter() = default;
@@ -103,6 +149,7 @@ void CsvWriter::append(std::span<const double> row) {
   line += '\n';
   errno = 0;
   out_ << line;
+  out_.flush();
   if (!out_) throw Error("cannot write " + partial_.string() + ": " + errno_text(errno));
 }
 

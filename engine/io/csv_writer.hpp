@@ -17,22 +17,37 @@ struct CsvColumn {
   std::string unit;  // e.g. "s", "dyn/cm^2", "1" for dimensionless; non-empty, no , [ ] " or line break
 };
 
+// create: a new series (an existing "<file>.partial" is replaced). resume: continue the series
+// of a killed run after a restart (see the constructor); resume_sparse: the same for a series
+// that records only some steps (no record at the restart step is required).
+enum class CsvMode { create, resume, resume_sparse };
+
 class CsvWriter {
  public:
-  // Writes the header to "<file>.partial". Throws InvalidInput for no columns, a bad or repeated
-  // name or a bad unit.
-  CsvWriter(std::filesystem::path file, std::vector<CsvColumn> columns);
+  // create: writes the header to "<file>.partial". Throws InvalidInput for no columns, a bad or
+  // repeated name or a bad unit.
+  // resume: reopens "<file>.partial" of a killed run restarted after the record whose first
+  // value is `resume_after` (the step of its checkpoint): keeps the header, which must equal this
+  // writer's, and the records whose first value is <= resume_after, drops the later records and a
+  // torn last line, and appends after them; the finished file is then byte-identical to an
+  // uninterrupted run's. Throws engine::Error naming the file if the .partial is missing, its
+  // header differs, a first value is not a number, or it has no record at resume_after.
+  CsvWriter(std::filesystem::path file, std::vector<CsvColumn> columns, CsvMode mode = CsvMode::create,
+            double resume_after = 0.0);
   ~CsvWriter();  // leaves the .partial file in place if commit() was not called
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
 
-  // Throws InvalidInput if the row does not have one value per column.
+  // Throws InvalidInput if the row does not have one value per column. Each record is flushed
+  // to the operating system as it is appended, so a killed process leaves every appended record
+  // in the .partial file (what a resume needs).
   void append(std::span<const double> row);
   // Flushes and renames "<file>.partial" to "<file>". Further appends (or commits) throw Error.
   void commit();
   const std::vector<CsvColumn>& columns() const { return columns_; }
 
  private:
+  void resume(const std::string& header, double resume_after, bool require_record);
   std::filesystem::path file_;
   std::filesystem::path partial_;
   std::vector<CsvColumn> columns_;

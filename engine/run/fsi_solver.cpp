@@ -1,6 +1,10 @@
 #include "engine/run/fsi_solver.hpp"
 
 #include <cmath>
+#include <cstring>
+#include <string>
+
+#include "engine/common/errors.hpp"
 
 namespace engine {
 
@@ -124,6 +128,143 @@ void FsiSolver::step_geometry_explicit(double t_new, double dt, bool refactorise
   e.trial = trial;
   e.load = load_of(e.interpolation, e.fluid.multipliers);
   accept(e, t_new);
+}
+
+namespace {
+
+constexpr double coupling_layout = 1.0;
+
+// Reads the coupling block front to back; every shortfall is one clear error.
+class Cursor {
+ public:
+  explicit Cursor(std::span<const double> data) : data_(data) {}
+  double next(const char* what) {
+    if (position_ >= data_.size())
+      throw InvalidInput("coupling checkpoint", std::to_string(data_.size()) + " values",
+                         std::string("ends before ") + what);
+    return data_[position_++];
+  }
+  std::size_t count(const char* what) {
+    const double value = next(what);
+    if (!(value >= 0.0 && value <= static_cast<double>(data_.size()) && value == std::floor(value)))
+      throw InvalidInput(std::string("coupling checkpoint ") + what, to_text(value), "not a valid count");
+    return static_cast<std::size_t>(value);
+  }
+  Eigen::VectorXd vector(const char* what) {
+    const std::size_t n = count(what);
+    Eigen::VectorXd v(static_cast<Eigen::Index>(n));
+    for (std::size_t i = 0; i < n; ++i) v[static_cast<Eigen::Index>(i)] = next(what);
+    return v;
+  }
+  bool done() const { return position_ == data_.size(); }
+
+ private:
+  std::span<const double> data_;
+  std::size_t position_ = 0;
+};
+
+void push_vector(std::vector<double>& d, const Eigen::VectorXd& v) {
+  d.push_back(static_cast<double>(v.size()));
+  d.insert(d.end(), v.data(), v.data() + v.size());
+}
+
+}  // namespace
+
+std::vector<double> FsiSolver::checkpoint_data() const {
+  std::vector<double> d{coupling_layout, params_.closed_surface ? 1.0 : 0.0,
+                        static_cast<double>(sampling_.fractions.size())};
+  d.insert(d.end(), sampling_.fractions.begin(), sampling_.fractions.end());
+  d.push_back(static_cast<double>(interpolation_.points.size()));
+  for (const Point& x : interpolation_.points) d.insert(d.end(), {x.x(), x.y()});
+  push_vector(d, multipliers_);
+  push_vector(d, previous_velocities_);
+  if (const auto* aitken = dynamic_cast<const AitkenRelaxation*>(relaxation_.get())) {
+    d.insert(d.end(), {1.0, aitken->state().relaxation});
+    push_vector(d, aitken->state().previous_residual);
+  } else {
+    d.insert(d.end(), {0.0, relaxation_->relaxation(), 0.0});
+  }
+  d.insert(d.end(), {static_cast<double>(report_.coupling_iterations), report_.load.moment, report_.load.force.x(),
+                     report_.load.force.y(), report_.surface_power, report_.multiplier_conditioning});
+  d.push_back(static_cast<double>(report_.residual_history.size()));
+  d.insert(d.end(), report_.residual_history.begin(), report_.residual_history.end());
+  return d;
+}
+
+void FsiSolver::restore_checkpoint_data(std::span<const double> fluid, std::span<const double> structure,
+                                        std::span<const double> coupling) {
+  Cursor c(coupling);
+  const double layout = c.next("the layout version");
+  if (layout != coupling_layout)
+    throw InvalidInput("coupling checkpoint layout", to_text(layout), "expected " + to_text(coupling_layout));
+  const bool closed = c.next("the surface kind") != 0.0;
+  if (closed != params_.closed_surface)
+    throw InvalidInput("fsi.closed_surface", params_.closed_surface ? "true" : "false",
+                       "differs from the checkpoint's surface");
+  const std::size_t fractions = c.count("the multiplier sampling");
+  if (fractions != sampling_.fractions.size())
+    throw InvalidInput("multiplier points", std::to_string(sampling_.fractions.size()),
+                       "the checkpoint has " + std::to_string(fractions) + " (another mesh or structure)");
+  for (std::size_t i = 0; i < fractions; ++i) {
+    const double f = c.next("the multiplier sampling");
+    if (std::memcmp(&f, &sampling_.fractions[i], sizeof f) != 0)
+      throw InvalidInput("multiplier point fraction", to_text(sampling_.fractions[i]),
+                         "differs from the checkpoint's " + to_text(f));
+  }
+  const std::size_t points = c.count("the surface points");
+  if (points != fractions)
+    throw InvalidInput("coupling checkpoint surface points", std::to_string(points),
+                       "expected " + std::to_string(fractions));
+  std::vector<Point> x(points);
+  for (auto& p : x) {
+    const double px = c.next("the surface points");
+    p = Point(px, c.next("the surface points"));
+  }
+  Eigen::VectorXd multipliers = c.vector("the multipliers");
+  if (multipliers.size() != static_cast<Eigen::Index>(2 * points))
+    throw InvalidInput("coupling checkpoint multipliers", std::to_string(multipliers.size()),
+                       "expected " + std::to_string(2 * points));
+  Eigen::VectorXd previous = c.vector("the previous velocities");
+  if (previous.size() != structure_.interface_size())
+    throw InvalidInput("coupling checkpoint previous velocities", std::to_string(previous.size()),
+                       "expected the interface size " + std::to_string(structure_.interface_size()));
+  const double kind = c.next("the acceleration");
+  AitkenState aitken_state;
+  aitken_state.relaxation = c.next("the relaxation");
+  aitken_state.previous_residual = c.vector("the Aitken residual");
+  auto* aitken = dynamic_cast<AitkenRelaxation*>(relaxation_.get());
+  if ((kind == 1.0) != (aitken != nullptr) || (kind != 0.0 && kind != 1.0))
+    throw InvalidInput("coupling.acceleration", aitken ? "aitken" : "constant",
+                       "differs from the checkpoint's (" + to_text(kind) + ": 1 aitken, 0 constant)");
+  FsiStepReport report;
+  report.coupling_iterations = static_cast<int>(c.next("the report"));
+  report.load.moment = c.next("the report");
+  const double fx = c.next("the report");
+  report.load.force = Vector2(fx, c.next("the report"));
+  report.surface_power = c.next("the report");
+  report.multiplier_conditioning = c.next("the report");
+  const std::size_t history = c.count("the residual history");
+  for (std::size_t i = 0; i < history; ++i) report.residual_history.push_back(c.next("the residual history"));
+  if (!c.done())
+    throw InvalidInput("coupling checkpoint", std::to_string(coupling.size()) + " values", "has trailing values");
+
+  const std::size_t fluid_size = fluid_.checkpoint_data().size();
+  if (fluid.size() != fluid_size)
+    throw InvalidInput("fluid checkpoint size", std::to_string(fluid.size()),
+                       "expected " + std::to_string(fluid_size) + " (another mesh)");
+  SurfaceInterpolation interpolation = interpolate_at(x, fluid_.mesh(), locator_);
+  if (aitken) aitken->restore(aitken_state);
+  structure_.restore_checkpoint_data(structure);
+  fluid_.restore_checkpoint_data(fluid);
+  interpolation_ = std::move(interpolation);
+  multipliers_ = std::move(multipliers);
+  previous_velocities_ = std::move(previous);
+  report_ = std::move(report);
+}
+
+void FsiSolver::request_refactorisation() {
+  fluid_.request_refactorisation();
+  constrained_.request_refactorisation();
 }
 
 const FsiStepReport& FsiSolver::step(double t_new, double dt) {

@@ -7,6 +7,8 @@
 //                        fluid solution is then affine in ω (two solves), and the scalar equation
 //                        J (ω - ω^n)/dt = M(ω) is solved exactly.
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "engine/coupling/fixed_point.hpp"
 #include "engine/fluid/fluid_solver.hpp"
@@ -58,6 +60,23 @@ class FsiSolver {
   const FluidSolver& fluid() const { return fluid_; }
   const Structure& structure() const { return structure_; }
   const FsiParams& params() const { return params_; }
+
+  // --- Checkpoint / restart (engine/run/checkpoint.hpp) ---
+  // The coupling's own carry-over, beyond fluid and structure: the multiplier sampling (checked
+  // on restore), the last accepted surface points and multipliers (interpolation(),
+  // multipliers()), ω^{n-1} of the explicit extrapolation, the acceleration's state (Aitken's μ,
+  // reused by the next step) and the last step's report. The augmented factorisation is not
+  // saved (see request_refactorisation).
+  std::vector<double> checkpoint_data() const;
+  // Restores fluid, structure and coupling from their checkpoint_data. Throws InvalidInput if
+  // any part does not match this solver (mesh size, structure parameters, number of multiplier
+  // points, acceleration); the objects are then in an unspecified state (rebuild them).
+  void restore_checkpoint_data(std::span<const double> fluid, std::span<const double> structure,
+                               std::span<const double> coupling);
+  // Drops the fluid's and the augmented system's factors: the next step factorises afresh (see
+  // FluidSolver::request_refactorisation). With refactorise_every_step (the default) every step
+  // factorises anyway; this also makes the symbolic analysis fresh at the next step.
+  void request_refactorisation();
 
  private:
   struct Evaluation {  // the fluid and structure answer to one iterate

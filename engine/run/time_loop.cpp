@@ -19,19 +19,9 @@ std::vector<long> snapshot_steps(const TimeGrid& grid, const std::vector<double>
   return steps;
 }
 
-void run_time_loop(FluidSolver& solver, const TimeGrid& grid, const std::vector<StepObserver*>& observers) {
-  require(grid.dt > 0.0, "time.dt", grid.dt, "time step must be positive");
-  require(grid.steps >= 0, "time.steps", static_cast<double>(grid.steps), "must be non-negative");
-  try {
-    for (long n = 1; n <= grid.steps; ++n) {
-      solver.step(grid.time(n), grid.dt);
-      for (auto* o : observers) o->on_step(solver, n);
-    }
-  } catch (...) {
-    for (auto* o : observers) o->on_finish(solver, false);
-    throw;
-  }
-  for (auto* o : observers) o->on_finish(solver, true);
+void run_time_loop(FluidSolver& solver, const TimeGrid& grid, const std::vector<StepObserver*>& observers,
+                   long first_step) {
+  run_steps(solver, solver.time(), grid, observers, first_step);
 }
 
 }  // namespace engine

@@ -9,18 +9,18 @@
 
 namespace engine {
 
-void run_valve(FsiSolver& fsi, const TimeGrid& grid, const std::vector<ValveObserver*>& observers) {
-  require(grid.dt > 0.0, "time.dt", grid.dt, "time step must be positive");
-  try {
-    for (long n = 1; n <= grid.steps; ++n) {
-      fsi.step(grid.time(n), grid.dt);
-      for (auto* o : observers) o->on_step(fsi, n);
-    }
-  } catch (...) {
-    for (auto* o : observers) o->on_finish(fsi, false);
-    throw;
-  }
-  for (auto* o : observers) o->on_finish(fsi, true);
+namespace {
+
+std::string surface_file_name(long n) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "surface_%06ld.vtp", n);
+  return name;
+}
+
+}  // namespace
+
+void run_valve(FsiSolver& fsi, const TimeGrid& grid, const std::vector<ValveObserver*>& observers, long first_step) {
+  run_steps(fsi, fsi.fluid().time(), grid, observers, first_step);
 }
 
 std::vector<CsvColumn> ValveSeriesRecorder::columns() {
@@ -44,14 +44,26 @@ std::vector<CsvColumn> ValveSeriesRecorder::columns() {
 }
 
 ValveSeriesRecorder::ValveSeriesRecorder(std::filesystem::path file, const Mesh& mesh, const RigidLeaflet& leaflet,
-                                         TimeFunction inlet_pressure, double valve_section_x, double dt)
-    : csv_(std::move(file), columns()), leaflet_(leaflet), inlet_pressure_(std::move(inlet_pressure)),
+                                         TimeFunction inlet_pressure, double valve_section_x, double dt,
+                                         long resume_step)
+    : csv_(std::move(file), columns(), resume_step > 0 ? CsvMode::resume : CsvMode::create,
+           static_cast<double>(resume_step)), leaflet_(leaflet), inlet_pressure_(std::move(inlet_pressure)),
       valve_section_x_(valve_section_x), dt_(dt), previous_structure_energy_(leaflet.kinetic_energy(leaflet.state())),
       probe_(mesh) {
   require(dt > 0.0, "time.dt", dt, "time step must be positive");
+  if (resume_step > 0 && leaflet.state().time == leaflet.params().initial_time)
+    throw InvalidInput("valve series resume step", std::to_string(resume_step),
+                       "the leaflet is still in its initial state: construct the resumed series after read_checkpoint");
+  resume_step_ = resume_step;
 }
 
 void ValveSeriesRecorder::on_step(const FsiSolver& fsi, long n) {
+  if (resume_step_ > 0) {
+    if (n != resume_step_ + 1)
+      throw InvalidInput("first step of the resumed valve series", std::to_string(n),
+                         "expected " + std::to_string(resume_step_ + 1) + " (the step after the checkpoint)");
+    resume_step_ = 0;
+  }
   const FluidSolver& fluid = fsi.fluid();
   const EnergyBudget& e = fluid.energy();
   const StructureState& s = leaflet_.state();
@@ -103,8 +115,15 @@ void ValveSeriesRecorder::on_finish(const FsiSolver&, bool completed) {
 }
 
 ValveSnapshotWriter::ValveSnapshotWriter(std::filesystem::path folder, const TimeGrid& grid,
-                                         const std::vector<double>& times)
-    : folder_(std::move(folder)), steps_(snapshot_steps(grid, times)), collection_(folder_ / "fields.pvd") {}
+                                         const std::vector<double>& times, long resume_step)
+    : folder_(std::move(folder)), steps_(snapshot_steps(grid, times)), collection_(folder_ / "fields.pvd") {
+  for (const long n : resumed_snapshot_steps(steps_, resume_step)) {
+    const std::string fields = fields_file_name(n), surface = surface_file_name(n);
+    if (!std::filesystem::exists(folder_ / fields) || !std::filesystem::exists(folder_ / surface)) continue;
+    collection_.add(grid.time(n), fields, 0);
+    collection_.add(grid.time(n), surface, 1);
+  }
+}
 
 void ValveSnapshotWriter::on_step(const FsiSolver& fsi, long n) {
   if (std::binary_search(steps_.begin(), steps_.end(), n)) write(fsi, n);
@@ -113,8 +132,7 @@ void ValveSnapshotWriter::on_step(const FsiSolver& fsi, long n) {
 void ValveSnapshotWriter::write(const FsiSolver& fsi, long n) {
   const FluidSolver& fluid = fsi.fluid();
   const std::string fields = write_fluid_fields(folder_, fluid, n);
-  char surface[32];
-  std::snprintf(surface, sizeof(surface), "surface_%06ld.vtp", n);
+  const std::string surface = surface_file_name(n);
   const SurfaceInterpolation& k = fsi.interpolation();
   const Eigen::VectorXd& lambda = fsi.multipliers();
   std::vector<Point> points;

@@ -24,14 +24,21 @@ class ValveObserver {
   virtual void on_finish(const FsiSolver& /*fsi*/, bool /*completed*/) {}
 };
 
-void run_valve(FsiSolver& fsi, const TimeGrid& grid, const std::vector<ValveObserver*>& observers);
+// Steps n = first_step..grid.steps (see run_steps in time_loop.hpp): first_step = 1 for a fresh
+// run, k + 1 after read_checkpoint of step k (fsi.fluid().time() must be grid.time(k)).
+void run_valve(FsiSolver& fsi, const TimeGrid& grid, const std::vector<ValveObserver*>& observers,
+               long first_step = 1);
 
 // The time series (docs/results.md "valve series"): one row per step.
 class ValveSeriesRecorder : public ValveObserver {
  public:
   // dt: the run's time step (rates of the structure energy and clamp losses).
+  // resume_step > 0: a run restarted from the checkpoint of that step — the series continues in
+  // "<file>.partial" after that step's record (CsvMode::resume). Construct it after read_checkpoint:
+  // dEs_dt of the next step needs E_s of the restored leaflet (a leaflet still in its initial state
+  // is refused); its first step must be resume_step + 1.
   ValveSeriesRecorder(std::filesystem::path file, const Mesh& mesh, const RigidLeaflet& leaflet,
-                      TimeFunction inlet_pressure, double valve_section_x, double dt);
+                      TimeFunction inlet_pressure, double valve_section_x, double dt, long resume_step = 0);
   void on_step(const FsiSolver& fsi, long n) override;
   void on_finish(const FsiSolver& fsi, bool completed) override;
   static std::vector<CsvColumn> columns();
@@ -43,6 +50,7 @@ class ValveSeriesRecorder : public ValveObserver {
   double valve_section_x_;
   double dt_;
   double previous_structure_energy_;
+  long resume_step_ = 0;  // until the first step after a restart
   FieldProbe probe_;
 };
 
@@ -51,7 +59,10 @@ class ValveSeriesRecorder : public ValveObserver {
 // zero at the hinge), listed in fields.pvd as parts 0 and 1 at the steps nearest to `times`.
 class ValveSnapshotWriter : public ValveObserver {
  public:
-  ValveSnapshotWriter(std::filesystem::path folder, const TimeGrid& grid, const std::vector<double>& times);
+  // resume_step > 0: a restarted run; fields.pvd re-lists, in step order, the snapshots of steps
+  // <= resume_step (step 0 and the requested steps) whose fields and surface files exist.
+  ValveSnapshotWriter(std::filesystem::path folder, const TimeGrid& grid, const std::vector<double>& times,
+                      long resume_step = 0);
   void on_step(const FsiSolver& fsi, long n) override;
   void write(const FsiSolver& fsi, long n);
 

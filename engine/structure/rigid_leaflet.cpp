@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -198,6 +199,85 @@ Vector2 RigidLeaflet::surface_velocity(const StructureState& state, const Point&
 }
 
 std::vector<Point> RigidLeaflet::surface(const StructureState& state) const { return {params_.hinge, tip(state)}; }
+
+namespace {
+
+constexpr double rigid_leaflet_kind = 1.0;     // first value of a RigidLeaflet checkpoint
+constexpr double rigid_leaflet_layout = 1.0;   // its layout version
+constexpr std::size_t parameter_count = 8;
+constexpr std::size_t fixed_count = 2 + parameter_count + 7 + 2;  // up to the interval count
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+Contact contact_of(double value, const char* what) {
+  if (value == 0.0) return Contact::none;
+  if (value == 1.0) return Contact::block_stop;
+  if (value == 2.0) return Contact::max_stop;
+  throw InvalidInput(std::string("valve checkpoint ") + what, to_text(value), "must be 0, 1 or 2");
+}
+
+}  // namespace
+
+std::vector<double> RigidLeaflet::checkpoint_data() const {
+  std::vector<double> d{rigid_leaflet_kind,
+                        rigid_leaflet_layout,
+                        params_.hinge.x(),
+                        params_.hinge.y(),
+                        params_.length,
+                        params_.inertia,
+                        params_.block_deg,
+                        params_.max_deg,
+                        static_cast<double>(static_cast<int>(params_.mode)),
+                        params_.fixed_theta_deg,
+                        state_.time,
+                        theta(state_),
+                        omega(state_),
+                        static_cast<double>(static_cast<int>(contact(state_))),
+                        state_.clamp_energy_loss,
+                        state_.dissipation,
+                        state_.load_power,
+                        total_clamp_energy_loss_,
+                        static_cast<double>(contact_intervals_.size())};
+  for (const ContactInterval& c : contact_intervals_)
+    d.insert(d.end(), {static_cast<double>(static_cast<int>(c.stop)), c.begin, c.end, c.energy_loss});
+  return d;
+}
+
+void RigidLeaflet::restore_checkpoint_data(std::span<const double> d) {
+  if (d.size() < fixed_count || d[0] != rigid_leaflet_kind)
+    throw InvalidInput("structure checkpoint", std::to_string(d.size()) + " values",
+                       "not the state of a rigid leaflet");
+  if (d[1] != rigid_leaflet_layout)
+    throw InvalidInput("rigid leaflet checkpoint layout", to_text(d[1]),
+                       "expected " + to_text(rigid_leaflet_layout));
+  const char* names[parameter_count] = {"valve.hinge.x", "valve.hinge.y", "valve.length",   "valve.inertia",
+                                        "valve.block_deg", "valve.max_deg", "valve.mode", "valve.fixed_theta_deg"};
+  const double ours[parameter_count] = {params_.hinge.x(), params_.hinge.y(), params_.length,
+                                        params_.inertia,   params_.block_deg, params_.max_deg,
+                                        static_cast<double>(static_cast<int>(params_.mode)), params_.fixed_theta_deg};
+  for (std::size_t k = 0; k < parameter_count; ++k)
+    if (!same_bits(d[2 + k], ours[k]))
+      throw InvalidInput(names[k], to_text(ours[k]),
+                         "differs from the checkpoint's " + to_text(d[2 + k]) + " (a checkpoint of another valve)");
+  const std::size_t s = 2 + parameter_count;
+  const double count = d[s + 8];
+  if (!(count >= 0.0 && count == std::floor(count)) ||
+      d.size() != fixed_count + 4 * static_cast<std::size_t>(count))
+    throw InvalidInput("rigid leaflet checkpoint size", std::to_string(d.size()) + " values",
+                       "does not match its " + to_text(count) + " contact intervals");
+  std::vector<ContactInterval> intervals(static_cast<std::size_t>(count));
+  for (std::size_t k = 0; k < intervals.size(); ++k) {
+    const double* c = d.data() + fixed_count + 4 * k;
+    intervals[k] = {contact_of(c[0], "contact interval stop"), c[1], c[2], c[3]};
+  }
+  StructureState state = make_state(d[s], d[s + 1], d[s + 2], contact_of(d[s + 3], "contact"));
+  state.clamp_energy_loss = d[s + 4];
+  state.dissipation = d[s + 5];
+  state.load_power = d[s + 6];
+  state_ = std::move(state);
+  total_clamp_energy_loss_ = d[s + 7];
+  contact_intervals_ = std::move(intervals);
+}
 
 double RigidLeaflet::theta_deg(const StructureState& state) { return theta(state) / radians_per_degree; }
 

@@ -58,6 +58,13 @@ class RigidLeaflet final : public Structure {
   double kinetic_energy(const StructureState& state) const override;
   Vector2 surface_velocity(const StructureState& state, const Point& x) const override;
   std::vector<Point> surface(const StructureState& state) const override;  // {C, tip}
+  // Layout: kind tag, layout version, the parameters that define the case (hinge x, y, length,
+  // inertia, block_deg, max_deg, mode, fixed_theta_deg: compared bit for bit on restore), the
+  // committed state (time, θ, ω, contact, clamp_energy_loss, dissipation, load_power), the total
+  // clamp loss, the number of contact intervals and 4 values per interval (stop, begin, end,
+  // energy_loss).
+  std::vector<double> checkpoint_data() const override;
+  void restore_checkpoint_data(std::span<const double> data) override;
 
   const RigidLeafletParams& params() const { return params_; }
   Point tip(const StructureState& state) const;

@@ -3,6 +3,7 @@
 // coupling loop only through its interface unknowns (the rigid leaflet: ω) and by the fluid only
 // through the surface geometry and the surface velocity u_Σ(x).
 #include <Eigen/Core>
+#include <span>
 #include <vector>
 
 #include "engine/mesh/mesh.hpp"  // engine::Point
@@ -62,6 +63,14 @@ class Structure {
   virtual Vector2 surface_velocity(const StructureState& state, const Point& x) const = 0;
   // The surface in `state` as a polyline (the rigid leaflet: hinge, tip).
   virtual std::vector<Point> surface(const StructureState& state) const = 0;
+
+  // Checkpoint (engine/run/checkpoint.hpp): the committed state and every history the next steps
+  // or the diagnostics read (contact intervals, accumulated losses), plus what identifies the
+  // structure (kind, parameters), as doubles copied bit for bit. Only the same class reads it.
+  virtual std::vector<double> checkpoint_data() const = 0;
+  // Inverse of checkpoint_data. Throws InvalidInput, changing nothing, if the data are not of
+  // this kind of structure or were saved with other parameters.
+  virtual void restore_checkpoint_data(std::span<const double> data) = 0;
 };
 
 }  // namespace engine

@@ -202,4 +202,77 @@ TEST_F(CsvWriterTest, UnwritableLocationIsAnError) {
   EXPECT_THROW((void)engine::CsvWriter(folder_ / "blocker" / "flow.csv", {{"t", "s"}}), engine::Error);
 }
 
+// --- resume after a restart (CsvMode::resume) ---
+
+const std::vector<engine::CsvColumn> step_columns{{"step", "1"}, {"t", "s"}, {"value", "1"}};
+
+// Steps 1..last of a series whose values are not round in decimal.
+void append_steps(engine::CsvWriter& writer, long first, long last) {
+  for (long n = first; n <= last; ++n) {
+    const double row[] = {static_cast<double>(n), n * 1e-3, 1.0 / (3.0 + n)};
+    writer.append(row);
+  }
+}
+
+TEST_F(CsvWriterTest, ResumeKeepsRowsUpToTheRestartStepAndEqualsAnUninterruptedSeries) {
+  const fs::path reference = folder_ / "reference.csv", file = folder_ / "series.csv";
+  {
+    engine::CsvWriter writer(reference, step_columns);
+    append_steps(writer, 1, 10);
+    writer.commit();
+  }
+  {
+    engine::CsvWriter killed(file, step_columns);
+    append_steps(killed, 1, 7);  // the checkpoint was written after step 4, the kill came after 7
+  }
+  // Each appended row reaches the file at once: nothing is lost in a stream buffer.
+  EXPECT_EQ(lines_of(read_text(folder_ / "series.csv.partial")).size(), 8u);
+  {
+    std::ofstream torn(folder_ / "series.csv.partial", std::ios::app | std::ios::binary);
+    torn << "8,0.008,0.09";  // the kill came while writing the row of step 8
+  }
+  {
+    engine::CsvWriter resumed(file, step_columns, engine::CsvMode::resume, 4);
+    EXPECT_EQ(lines_of(read_text(folder_ / "series.csv.partial")).size(), 5u);  // header + steps 1..4
+    append_steps(resumed, 5, 10);
+    resumed.commit();
+  }
+  EXPECT_EQ(read_text(file), read_text(reference));
+}
+
+TEST_F(CsvWriterTest, ResumeRefusesAnotherHeader) {
+  const fs::path file = folder_ / "series.csv";
+  {
+    engine::CsvWriter killed(file, step_columns);
+    append_steps(killed, 1, 3);
+  }
+  try {
+    engine::CsvWriter resumed(file, {{"step", "1"}, {"t", "ms"}, {"value", "1"}}, engine::CsvMode::resume, 2);
+    FAIL() << "accepted";
+  } catch (const engine::Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("header"), std::string::npos) << message;
+    EXPECT_NE(message.find("series.csv.partial"), std::string::npos) << message;
+  }
+  // The refused resume left the partial series alone.
+  EXPECT_EQ(lines_of(read_text(folder_ / "series.csv.partial")).size(), 4u);
+}
+
+TEST_F(CsvWriterTest, ResumeNeedsThePartialFileAndTheRestartRow) {
+  const fs::path file = folder_ / "series.csv";
+  EXPECT_THROW(engine::CsvWriter(file, step_columns, engine::CsvMode::resume, 1), engine::Error);  // no .partial
+  {
+    engine::CsvWriter killed(file, step_columns);
+    append_steps(killed, 1, 3);
+  }
+  try {
+    engine::CsvWriter resumed(file, step_columns, engine::CsvMode::resume, 5);  // rows end at step 3
+    FAIL() << "accepted";
+  } catch (const engine::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("has no record at 5"), std::string::npos) << e.what();
+  }
+  std::ofstream(folder_ / "series.csv.partial", std::ios::app) << "x,1,2\n";
+  EXPECT_THROW(engine::CsvWriter(file, step_columns, engine::CsvMode::resume, 3), engine::Error);  // "x": not a number
+}
+
 }  // namespace

@@ -3,11 +3,14 @@
 // and prescribed modes and the messages of bad input.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <numbers>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "engine/common/errors.hpp"
 #include "engine/structure/rigid_leaflet.hpp"
@@ -43,6 +46,43 @@ void expect_invalid(F make, std::initializer_list<const char*> fragments) {
     const std::string message = e.what();
     for (const char* fragment : fragments) EXPECT_NE(message.find(fragment), std::string::npos) << message;
   }
+}
+
+// The bit patterns of checkpoint data (NaN marks an unset parameter or an ongoing contact).
+std::vector<std::uint64_t> bits(const std::vector<double>& values) {
+  std::vector<std::uint64_t> b;
+  for (const double v : values) b.push_back(std::bit_cast<std::uint64_t>(v));
+  return b;
+}
+
+// Checkpoint: state, contact intervals and the total clamp loss come back bit for bit, and the
+// restored leaflet goes on exactly as the original; another valve's data are refused unchanged.
+TEST(RigidLeafletCheckpoint, RestoresStateIntervalsAndLossesAndGoesOnIdentically) {
+  RigidLeaflet original(free_params(45.0, 60.0));
+  for (int n = 0; n < 40; ++n) step(original, 2000.0, 1e-3);   // opens onto the block stop
+  for (int n = 0; n < 5; ++n) step(original, -2000.0, 1e-3);   // released again
+  ASSERT_EQ(original.contact_intervals().size(), 1u);
+  ASSERT_FALSE(original.contact_intervals()[0].ongoing());
+  ASSERT_GT(original.total_clamp_energy_loss(), 0.0);
+  const std::vector<double> data = original.checkpoint_data();
+
+  RigidLeaflet restored(free_params(45.0, 60.0));
+  restored.restore_checkpoint_data(data);
+  EXPECT_EQ(bits(restored.checkpoint_data()), bits(data));
+  EXPECT_EQ(restored.total_clamp_energy_loss(), original.total_clamp_energy_loss());
+  EXPECT_EQ(restored.contact_intervals()[0].begin, original.contact_intervals()[0].begin);
+  EXPECT_EQ(restored.contact_intervals()[0].end, original.contact_intervals()[0].end);
+  for (int n = 0; n < 10; ++n) {
+    step(original, 1500.0, 1e-3);
+    step(restored, 1500.0, 1e-3);
+  }
+  EXPECT_EQ(bits(restored.checkpoint_data()), bits(original.checkpoint_data()));
+
+  RigidLeaflet other(free_params(20.0, 60.0));
+  const std::vector<double> before = other.checkpoint_data();
+  expect_invalid([&] { other.restore_checkpoint_data(data); }, {"valve.block_deg", "another valve"});
+  EXPECT_EQ(bits(other.checkpoint_data()), bits(before));
+  expect_invalid([&] { other.restore_checkpoint_data(std::vector<double>{2.0, 1.0}); }, {"not the state of a rigid leaflet"});
 }
 
 }  // namespace

@@ -1,0 +1,497 @@
+// Checkpoint / restart (engine/run/checkpoint.hpp): a run killed after its checkpoint of step k
+// and restarted from it produces the same files, byte for byte, as the uninterrupted run — the
+// series, the snapshots and their .pvd, the later checkpoints and the caller's accumulators. k is
+// chosen not to be a refactorisation step (k = 37: neither 1 mod 10 nor a multiple of 10), so the
+// restart relies on the refresh the checkpoint writer requests, not on the schedule. The "kill"
+// is an observer that throws a few steps after the checkpoint: every object is destroyed, the
+// series stays an uncommitted .partial holding rows past k, which the resume must drop.
+// Corrupted, truncated and foreign checkpoints are refused with a message naming the file.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <string>
+
+#include "engine/fluid/pressure_pulse.hpp"
+#include "engine/mesh/structured_mesher.hpp"
+#include "engine/run/channel_flow.hpp"
+#include "engine/run/checkpoint.hpp"
+#include "engine/run/fluid_observers.hpp"
+#include "engine/run/fsi_solver.hpp"
+#include "engine/run/valve_run.hpp"
+#include "engine/structure/rigid_leaflet.hpp"
+
+using namespace engine;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr long restart_step = 37;  // the checkpoint cadence too: checkpoints at 37, 74, 111, ...
+constexpr long kill_step = 42;     // the process "dies" after this step (rows 38..42 are lost work)
+// The valve run is killed twice: after 42 (restart from 37, the leaflet opening, free) and after
+// 225 (restart from 222, the leaflet resting on its 45° stop since about step 200: the contact
+// state and its interval must come back too).
+constexpr long second_restart_step = 222, second_kill_step = 225;
+
+std::string read_bytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  EXPECT_TRUE(in.good()) << file;
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_bytes(const fs::path& file, const std::string& bytes) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+class Folder {
+ public:
+  explicit Folder(const std::string& name)
+      : path_(fs::temp_directory_path() / ("avs_ckpt_" + std::to_string(::getpid()) + "_" + name)) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~Folder() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+struct SimulatedKill {};
+
+// Throws after step `at`: the run stops as if killed (observers see on_finish(false), so nothing
+// is committed), and the test destroys every object.
+template <class Base, class Solver>
+class Killer : public Base {
+ public:
+  explicit Killer(long at) : at_(at) {}
+  void on_step(const Solver&, long n) override {
+    if (n == at_) throw SimulatedKill{};
+  }
+
+ private:
+  long at_;
+};
+
+// The caller's own accumulators (what the study keeps across steps): here the integrated viscous
+// dissipation and inlet work, carried through the checkpoint's extra values.
+template <class Base, class Solver>
+class Accumulator : public Base {
+ public:
+  explicit Accumulator(double dt) : dt_(dt) {}
+  void on_step(const Solver& s, long) override {
+    const EnergyBudget& e = fluid_of(s).energy();
+    viscous += dt_ * e.viscous_dissipation;
+    inlet += dt_ * e.boundary("inlet")->power_in();
+  }
+  std::vector<double> values() const { return {viscous, inlet}; }
+  void restore(const std::vector<double>& v) {
+    ASSERT_EQ(v.size(), 2u);
+    viscous = v[0];
+    inlet = v[1];
+  }
+  double viscous = 0, inlet = 0;
+
+ private:
+  static const FluidSolver& fluid_of(const FluidSolver& f) { return f; }
+  static const FluidSolver& fluid_of(const FsiSolver& f) { return f.fluid(); }
+  double dt_;
+};
+
+// Records θ and the contact flag, to state what the compared window covers.
+class LeafletWatch : public ValveObserver {
+ public:
+  explicit LeafletWatch(const RigidLeaflet& l) : leaflet_(l) {}
+  void on_step(const FsiSolver&, long) override {
+    const double theta = RigidLeaflet::theta_deg(leaflet_.state());
+    theta_min = std::min(theta_min, theta);
+    theta_max = std::max(theta_max, theta);
+    if (RigidLeaflet::contact(leaflet_.state()) == Contact::block_stop) ++steps_at_block;
+  }
+  double theta_min = 1e300, theta_max = -1e300;
+  long steps_at_block = 0;
+
+ private:
+  const RigidLeaflet& leaflet_;
+};
+
+// ---------------------------------------------------------------- the valve (paper Test 1)
+
+struct ValveCase {
+  explicit ValveCase(double block_deg = 45.0, bool refactorise_every_step = true) {
+    ChannelMeshParams mp;
+    mp.h = 1.0 / 16;
+    mesh = make_half_channel(mp);
+    ChannelBoundaryOptions bc;
+    bc.inlet_pressure = pulse;
+    fluid = std::make_unique<FluidSolver>(mesh, FluidParams{}, channel_boundaries(bc));
+    RigidLeafletParams lp;
+    lp.block_deg = block_deg;
+    leaflet = std::make_unique<RigidLeaflet>(lp);
+    FsiParams fp;
+    fp.refactorise_every_step = refactorise_every_step;
+    fsi = std::make_unique<FsiSolver>(*fluid, *leaflet, fp);
+  }
+  Mesh mesh;
+  PaperPulse pulse;
+  std::unique_ptr<FluidSolver> fluid;
+  std::unique_ptr<RigidLeaflet> leaflet;
+  std::unique_ptr<FsiSolver> fsi;
+};
+
+long valve_steps() {
+  if (const char* s = std::getenv("AVS_CHECKPOINT_TEST_STEPS")) return std::atol(s);
+  return 240;
+}
+
+TimeGrid valve_grid(long steps = valve_steps()) {
+  TimeGrid grid;
+  grid.dt = 1e-3;
+  grid.steps = steps;
+  return grid;
+}
+
+std::vector<double> valve_snapshot_times(const TimeGrid& g) {
+  std::vector<double> times;
+  for (const double t : {0.02, 0.06, 0.21})
+    if (t < g.time(g.steps)) times.push_back(t);
+  times.push_back(g.time(g.steps));
+  return times;
+}
+
+// One valve run in `folder` from `first_step` (1: fresh, k + 1: restored), optionally killed.
+struct ValveRunResult {
+  double seconds = 0;
+  std::vector<double> accumulated;
+  double theta_min = 0, theta_max = 0;
+  long steps_at_block = 0;
+  long checkpoints = 0;
+};
+
+ValveRunResult run_valve_case(const fs::path& folder, long first_step, long kill_at, long steps = valve_steps(),
+                              bool refactorise_every_step = true) {
+  const auto start = std::chrono::steady_clock::now();
+  ValveCase c(45.0, refactorise_every_step);
+  const TimeGrid grid = valve_grid(steps);
+  Accumulator<ValveObserver, FsiSolver> accumulator(grid.dt);
+  const long resume = first_step - 1;
+  if (resume > 0) {
+    const CheckpointContent content = read_checkpoint(folder / "checkpoint.bin", *c.fsi);
+    EXPECT_EQ(content.step, resume);
+    accumulator.restore(content.extra);
+  }
+  // After read_checkpoint: the series recorder takes E_s of the restored leaflet.
+  ValveSeriesRecorder series(folder / "series.csv", c.mesh, *c.leaflet, c.pulse, c.leaflet->params().hinge.x(),
+                             grid.dt, resume);
+  ValveSnapshotWriter snapshots(folder, grid, valve_snapshot_times(grid), resume);
+  CheckpointObserver checkpoint(folder / "checkpoint.bin", *c.fsi, restart_step,
+                                [&accumulator] { return accumulator.values(); });
+  LeafletWatch watch(*c.leaflet);
+  Killer<ValveObserver, FsiSolver> killer(kill_at);
+  std::vector<ValveObserver*> observers{&series, &snapshots, &accumulator, &checkpoint, &watch};
+  if (kill_at > 0) observers.push_back(&killer);
+  ValveRunResult r;
+  try {
+    run_valve(*c.fsi, grid, observers, first_step);
+  } catch (const SimulatedKill&) {
+  }
+  r.accumulated = accumulator.values();
+  r.theta_min = watch.theta_min;
+  r.theta_max = watch.theta_max;
+  r.steps_at_block = watch.steps_at_block;
+  r.checkpoints = checkpoint.written();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+// Every file of the uninterrupted run exists, byte-identical, in the restarted run's folder.
+void expect_same_files(const fs::path& reference, const fs::path& restarted) {
+  int compared = 0;
+  for (const auto& entry : fs::directory_iterator(reference)) {
+    const fs::path name = entry.path().filename();
+    ASSERT_TRUE(fs::exists(restarted / name)) << name;
+    EXPECT_TRUE(read_bytes(entry.path()) == read_bytes(restarted / name)) << name << " differs";
+    ++compared;
+  }
+  std::printf("  %d files compared byte for byte\n", compared);
+}
+
+TEST(CheckpointRestart, ValveRestartAtANonRefreshStepIsBitIdentical) {
+  Folder reference("valve_reference"), restarted("valve_restarted");
+  const ValveRunResult full = run_valve_case(reference.path(), 1, 0);
+  ASSERT_TRUE(fs::exists(reference.path() / "series.csv"));
+
+  const ValveRunResult killed = run_valve_case(restarted.path(), 1, kill_step);
+  EXPECT_FALSE(fs::exists(restarted.path() / "series.csv"));  // killed: only the .partial
+  ASSERT_TRUE(fs::exists(restarted.path() / "series.csv.partial"));
+  const auto checkpoint_size = fs::file_size(restarted.path() / "checkpoint.bin");
+  const ValveRunResult resumed_killed = run_valve_case(restarted.path(), restart_step + 1, second_kill_step);
+  EXPECT_FALSE(fs::exists(restarted.path() / "series.csv"));
+  EXPECT_GT(resumed_killed.steps_at_block, 0);  // killed while at the stop
+  const ValveRunResult resumed = run_valve_case(restarted.path(), second_restart_step + 1, 0);
+
+  const TimeGrid grid = valve_grid();
+  std::printf("valve: N = %ld steps, restarts after steps %ld and %ld (killed after %ld and %ld); theta in "
+              "[%.3f, %.3f] deg, %ld steps at the 45 deg stop; checkpoint %ju bytes; %.1f s uninterrupted, "
+              "%.1f + %.1f + %.1f s killed, resumed and killed, resumed\n",
+              grid.steps, restart_step, second_restart_step, kill_step, second_kill_step, full.theta_min,
+              full.theta_max, full.steps_at_block, static_cast<std::uintmax_t>(checkpoint_size), full.seconds,
+              killed.seconds, resumed_killed.seconds, resumed.seconds);
+  expect_same_files(reference.path(), restarted.path());
+  EXPECT_TRUE(read_bytes(reference.path() / "series.csv") == read_bytes(restarted.path() / "series.csv"));
+  EXPECT_EQ(full.accumulated, resumed.accumulated);  // exact: the extra values are bit for bit
+  EXPECT_EQ(full.checkpoints, grid.steps / restart_step);
+  // The window exercises the coupling, not a leaflet at rest: θ moves by tens of degrees.
+  EXPECT_EQ(full.theta_min, 45.0);
+  EXPECT_GT(full.theta_max, 89.9);
+  EXPECT_GT(full.steps_at_block, grid.steps - second_restart_step);  // on the stop at the second restart
+}
+
+// FsiParams::refactorise_every_step = false: the augmented system is factorised on the fluid's
+// schedule only (steps 1, 11, 21, 31, then 38 after the checkpoint, 41, ...), GMRES on the stale
+// factors in between — the restart must keep that schedule and the factors' age.
+TEST(CheckpointRestart, ValveWithTheFluidsFactorisationScheduleRestartsBitIdentically) {
+  Folder reference("valve_schedule_reference"), restarted("valve_schedule_restarted");
+  const long steps = 60;
+  const ValveRunResult full = run_valve_case(reference.path(), 1, 0, steps, false);
+  run_valve_case(restarted.path(), 1, kill_step, steps, false);
+  const ValveRunResult resumed = run_valve_case(restarted.path(), restart_step + 1, 0, steps, false);
+  std::printf("valve, fluid schedule: N = %ld, restart after %ld; theta in [%.3f, %.3f] deg; %.1f s, %.1f s resumed\n",
+              steps, restart_step, full.theta_min, full.theta_max, full.seconds, resumed.seconds);
+  expect_same_files(reference.path(), restarted.path());
+  EXPECT_EQ(full.accumulated, resumed.accumulated);
+}
+
+// ---------------------------------------------------------------- the tube without valve
+
+struct TubeCase {
+  explicit TubeCase(double h = 1.0 / 16) {
+    ChannelMeshParams mp;
+    mp.h = h;
+    mesh = make_half_channel(mp);
+    ChannelBoundaryOptions bc;
+    bc.inlet_pressure = pulse;
+    FluidParams fp;
+    fp.linear_solver.refactorisation_interval = 10;  // LU on steps 1, 11, 21, 31, GMRES in between
+    fluid = std::make_unique<FluidSolver>(mesh, fp, channel_boundaries(bc));
+  }
+  Mesh mesh;
+  PaperPulse pulse;
+  std::unique_ptr<FluidSolver> fluid;
+};
+
+TimeGrid tube_grid() {
+  TimeGrid grid;
+  grid.dt = 1e-3;
+  grid.steps = 120;
+  return grid;
+}
+
+struct TubeRunResult {
+  double seconds = 0;
+  std::vector<double> accumulated;
+  long factorisations = 0, krylov_solves = 0;
+};
+
+TubeRunResult run_tube_case(const fs::path& folder, long first_step, long kill_at) {
+  const auto start = std::chrono::steady_clock::now();
+  TubeCase c;
+  const TimeGrid grid = tube_grid();
+  Accumulator<StepObserver, FluidSolver> accumulator(grid.dt);
+  const long resume = first_step - 1;
+  if (resume > 0) {
+    const CheckpointContent content = read_checkpoint(folder / "checkpoint.bin", *c.fluid);
+    EXPECT_EQ(content.step, resume);
+    accumulator.restore(content.extra);
+  }
+  SeriesRecorder series(folder / "series.csv", c.pulse, "inlet", "outlet", resume);
+  SnapshotWriter snapshots(folder, grid, {0.01, 0.05, grid.time(grid.steps)}, resume);
+  if (resume == 0) snapshots.write(*c.fluid, 0);  // the initial state, as the study writes it
+  CheckpointObserver checkpoint(folder / "checkpoint.bin", *c.fluid, restart_step,
+                                [&accumulator] { return accumulator.values(); });
+  Killer<StepObserver, FluidSolver> killer(kill_at);
+  std::vector<StepObserver*> observers{&series, &snapshots, &accumulator, &checkpoint};
+  if (kill_at > 0) observers.push_back(&killer);
+  try {
+    run_time_loop(*c.fluid, grid, observers, first_step);
+  } catch (const SimulatedKill&) {
+  }
+  TubeRunResult r;
+  r.accumulated = accumulator.values();
+  r.factorisations = c.fluid->solver_counts().factorisations;
+  r.krylov_solves = c.fluid->solver_counts().krylov_solves;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+TEST(CheckpointRestart, FluidRestartAtANonRefreshStepIsBitIdentical) {
+  Folder reference("tube_reference"), restarted("tube_restarted");
+  const TubeRunResult full = run_tube_case(reference.path(), 1, 0);
+  const TubeRunResult killed = run_tube_case(restarted.path(), 1, kill_step);
+  EXPECT_FALSE(fs::exists(restarted.path() / "series.csv"));
+  const auto checkpoint_size = fs::file_size(restarted.path() / "checkpoint.bin");
+  const TubeRunResult resumed = run_tube_case(restarted.path(), restart_step + 1, 0);
+  std::printf("tube: N = %ld steps, restart after step %ld; checkpoint %ju bytes; LU factorisations %ld "
+              "(uninterrupted), %ld + %ld (killed + resumed); %.1f s + %.1f s + %.1f s\n",
+              tube_grid().steps, restart_step, static_cast<std::uintmax_t>(checkpoint_size), full.factorisations,
+              killed.factorisations, resumed.factorisations, full.seconds, killed.seconds, resumed.seconds);
+  expect_same_files(reference.path(), restarted.path());
+  EXPECT_EQ(full.accumulated, resumed.accumulated);
+  // Uninterrupted: steps 1, 11, 21, 31, 38 (the refresh after the checkpoint of 37), 41, 51, 61,
+  // 71, 75 (after 74), 81, 91, 101, 111, 112 (after 111): 15. GMRES on the stale LU in between.
+  EXPECT_EQ(full.factorisations, 15);
+  EXPECT_EQ(full.krylov_solves, tube_grid().steps - 15);
+}
+
+// ---------------------------------------------------------------- refused checkpoints
+
+class RefusedCheckpoint : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    TubeCase c;
+    for (long n = 1; n <= 3; ++n) c.fluid->step(n * 1e-3, 1e-3);
+    const double extra[] = {1.5, -2.0};
+    write_checkpoint(file(), *c.fluid, 3, extra);
+    bytes_ = read_bytes(file());
+  }
+  fs::path file() const { return folder_.path() / "checkpoint.bin"; }
+  // The message of what read_checkpoint throws into a fresh tube (h = 1/16 unless given).
+  std::string refusal(double h = 1.0 / 16) {
+    TubeCase c(h);
+    try {
+      read_checkpoint(file(), *c.fluid);
+    } catch (const CheckpointError& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  }
+  Folder folder_{"refused_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())};
+  std::string bytes_;
+};
+
+TEST_F(RefusedCheckpoint, AValidOneRestoresStateStepAndExtra) {
+  TubeCase reference;
+  for (long n = 1; n <= 3; ++n) reference.fluid->step(n * 1e-3, 1e-3);
+  TubeCase c;
+  const CheckpointContent content = read_checkpoint(file(), *c.fluid);
+  EXPECT_EQ(content.step, 3);
+  EXPECT_EQ(content.extra, (std::vector<double>{1.5, -2.0}));
+  EXPECT_EQ(c.fluid->steps_taken(), 3);
+  EXPECT_EQ(c.fluid->time(), reference.fluid->time());
+  EXPECT_TRUE(c.fluid->state() == reference.fluid->state());
+  // Layout: 48-byte header + 8 per block + the doubles + 8-byte checksum.
+  const std::size_t values = 2 + 3 * static_cast<std::size_t>(c.mesh.num_vertices()) + 2;
+  EXPECT_EQ(bytes_.size(), 40 + 2 * 8 + 8 * values + 8);
+}
+
+TEST_F(RefusedCheckpoint, AFlippedByteIsAChecksumMismatchNamingTheFile) {
+  std::string corrupted = bytes_;
+  corrupted[corrupted.size() / 2] ^= 0x10;
+  write_bytes(file(), corrupted);
+  const std::string message = refusal();
+  EXPECT_NE(message.find(file().string()), std::string::npos) << message;
+  EXPECT_NE(message.find("checksum mismatch"), std::string::npos) << message;
+}
+
+TEST_F(RefusedCheckpoint, ATruncatedFileIsRefused) {
+  write_bytes(file(), bytes_.substr(0, bytes_.size() - 100));
+  EXPECT_NE(refusal().find("checksum mismatch (the file is corrupted or truncated)"), std::string::npos);
+  write_bytes(file(), bytes_.substr(0, 20));
+  EXPECT_NE(refusal().find("truncated"), std::string::npos) << refusal();
+  write_bytes(file(), "");
+  EXPECT_NE(refusal().find("wrong magic"), std::string::npos) << refusal();
+}
+
+TEST_F(RefusedCheckpoint, WrongMagicAndVersionAreNamed) {
+  std::string other = bytes_;
+  other[0] = 'X';
+  write_bytes(file(), other);
+  EXPECT_NE(refusal().find("wrong magic"), std::string::npos) << refusal();
+  other = bytes_;
+  other[8] = 7;  // format version 7
+  write_bytes(file(), other);
+  EXPECT_NE(refusal().find("format version 7, this engine reads version 1"), std::string::npos) << refusal();
+}
+
+TEST_F(RefusedCheckpoint, AMissingFileIsNamed) {
+  fs::remove(file());
+  const std::string message = refusal();
+  EXPECT_NE(message.find("cannot open"), std::string::npos) << message;
+  EXPECT_NE(message.find(file().string()), std::string::npos) << message;
+}
+
+TEST_F(RefusedCheckpoint, AnotherMeshIsRefused) {
+  const std::string message = refusal(1.0 / 8);
+  EXPECT_NE(message.find("another mesh"), std::string::npos) << message;
+  EXPECT_NE(message.find(file().string()), std::string::npos) << message;
+}
+
+TEST_F(RefusedCheckpoint, AFluidOnlyCheckpointIsNotAValveOne) {
+  ValveCase c;
+  try {
+    read_checkpoint(file(), *c.fsi);
+    FAIL() << "accepted";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("a fluid-only checkpoint, but this is a valve (FSI) run"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(RefusedCheckpoint, AnotherValveIsRefused) {
+  ValveCase written;
+  written.fsi->step(1e-3, 1e-3);
+  write_checkpoint(file(), *written.fsi, 1);
+  ValveCase other(20.0);  // θ_block = 20° instead of 45°
+  try {
+    read_checkpoint(file(), *other.fsi);
+    FAIL() << "accepted";
+  } catch (const CheckpointError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("does not match this run"), std::string::npos) << message;
+    EXPECT_NE(message.find("valve.block_deg"), std::string::npos) << message;
+    EXPECT_NE(message.find(file().string()), std::string::npos) << message;
+  }
+  ValveCase same;
+  EXPECT_EQ(read_checkpoint(file(), *same.fsi).step, 1);
+  EXPECT_EQ(RigidLeaflet::theta(same.leaflet->state()), RigidLeaflet::theta(written.leaflet->state()));
+  EXPECT_TRUE(same.fluid->state() == written.fluid->state());
+}
+
+}  // namespace
+
+namespace {
+
+// The loop refuses a first step that does not follow the restored one, and a resumed series
+// refuses to continue at another step than the one after its checkpoint.
+TEST_F(RefusedCheckpoint, ARestartMustContinueAtTheStepAfterTheCheckpoint) {
+  TubeCase c;
+  EXPECT_EQ(read_checkpoint(file(), *c.fluid).step, 3);
+  TimeGrid grid;
+  grid.steps = 10;
+  try {
+    run_time_loop(*c.fluid, grid, {}, 5);
+    FAIL() << "accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("solver time at restart"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(run_time_loop(*c.fluid, grid, {}, 12), InvalidInput);  // beyond steps + 1
+  const fs::path series = folder_.path() / "series.csv";
+  TubeCase stepped;
+  {
+    SeriesRecorder fresh(series, c.pulse);
+    for (long n = 1; n <= 3; ++n) {
+      stepped.fluid->step(n * 1e-3, 1e-3);
+      fresh.on_step(*stepped.fluid, n);
+    }
+  }
+  SeriesRecorder resumed(series, c.pulse, "inlet", "outlet", 3);
+  EXPECT_THROW(resumed.on_step(*stepped.fluid, 5), InvalidInput);
+}
+
+}  // namespace

@@ -1,0 +1,254 @@
+// The study's result files as docs/results.md specifies them: a small real study (a short
+// inlet pulse of period 0.1 s, coarse mesh, two free-leaflet cases (stops at 84° and 88°: the
+// leaflet opens only to about 81° in such a short pulse) and one steady fixed-leaflet
+// case) is run through the driver, then every file is read back the way the reports read it.
+// Also: a rerun skips complete cases and reproduces the numbers; a killed case resumes from its
+// checkpoint and ends with files identical to an uninterrupted run.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "engine/run/valve_run.hpp"
+#include "study/case_runner.hpp"
+#include "study/csv_table.hpp"
+#include "study/json_io.hpp"
+#include "study/protocol.hpp"
+#include "study/quantities.hpp"
+#include "study/section_plan.hpp"
+#include "study/study_run.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace study;
+
+namespace {
+
+json short_pulse_protocol() {
+  return json::parse(R"({
+    "name": "contract",
+    "description": "contract test: <b>short</b> pulse",
+    "base": {
+      "mesh": {"h": 0.0625},
+      "inlet": {"kind": "paper_pulse", "t1": 0.04, "t2": 0.05, "t3": 0.09, "t4": 0.1},
+      "time": {"dt": 0.001, "cycles": 2},
+      "output": {"checkpoint_every": 37}
+    },
+    "cases": [
+      {"name": "mild", "grade": 1, "valve": {"block_deg": 84}},
+      {"name": "severe", "grade": 2, "valve": {"block_deg": 88}},
+      {"name": "steady45", "time": {"mode": "steady"}, "fluid": {"convection": false},
+       "inlet": {"kind": "constant", "pressure": 500}, "valve": {"mode": "fixed", "fixed_deg": 45}}
+    ],
+    "checks": [{"quantity": "dissipation_cycle", "expected": "increasing", "cases": ["mild", "severe"]}]
+  })");
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> header_of(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> cells;
+  std::stringstream s(line);
+  for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+  return cells;
+}
+
+fs::path fresh_folder(const std::string& name) {
+  const fs::path folder = fs::temp_directory_path() / ("avs_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(folder);
+  return folder;
+}
+
+class StudyContract : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    output_ = fresh_folder("contract");
+    protocol_ = parse_protocol(short_pulse_protocol(), "contract");
+    StudyOptions options;
+    options.output = output_;
+    options.jobs = 2;
+    options.quiet = true;
+    exit_code_ = run_study(protocol_, "contract.json", options);
+  }
+  static inline fs::path output_;
+  static inline Protocol protocol_;
+  static inline int exit_code_ = -1;
+};
+
+}  // namespace
+
+TEST_F(StudyContract, RunsEveryCaseAndPassesTheGuard) {
+  EXPECT_EQ(exit_code_, 0);
+  const json summary = read_json_file(output_ / "summary.json");
+  EXPECT_EQ(summary.at("schema_version"), 1);
+  EXPECT_EQ(summary.at("protocol").at("name"), "contract");
+  ASSERT_EQ(summary.at("cases").size(), 3u);
+  for (const json& c : summary.at("cases")) {
+    EXPECT_EQ(c.at("status"), "complete") << c.dump();
+    for (const QuantityInfo& q : kQuantities) EXPECT_TRUE(c.at("quantities").contains(std::string(q.key))) << q.key;
+    EXPECT_TRUE(c.at("severity").contains("tpg"));
+    EXPECT_TRUE(c.at("quality").contains("energy_residual_max"));
+  }
+  ASSERT_EQ(summary.at("rankings").size(), 1u);
+  const json& r = summary.at("rankings")[0];
+  EXPECT_EQ(r.at("cases"), (json{"mild", "severe"}));
+  EXPECT_TRUE(r.at("monotone").get<bool>());
+  EXPECT_TRUE(summary.at("guard").at("passed").get<bool>());
+  EXPECT_EQ(read_json_file(output_ / "protocol.json"), short_pulse_protocol());
+}
+
+TEST_F(StudyContract, SummaryCsvHasTheDocumentedColumns) {
+  std::vector<std::string> expected{"case", "grade", "status", "runtime_s"};
+  for (const QuantityInfo& q : kQuantities) expected.emplace_back(q.key);
+  for (const char* k : {"severity_tpg", "severity_eoa", "leakage_max", "energy_residual_max", "coupling_iterations_max",
+                        "periodicity", "reason"})
+    expected.emplace_back(k);
+  EXPECT_EQ(header_of(output_ / "summary.csv"), expected);
+  std::ifstream in(output_ / "summary.csv");
+  std::string line;
+  int rows = -1;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 3);
+}
+
+TEST_F(StudyContract, EveryCaseFileReadsBackAsDocumented) {
+  for (const CaseSpec& spec : protocol_.cases) {
+    SCOPED_TRACE(spec.name);
+    const fs::path folder = output_ / spec.name;
+    const json case_json = read_json_file(folder / "case.json");
+    EXPECT_EQ(case_json.at("schema_version"), 1);
+    EXPECT_EQ(case_json.at("config"), spec.resolved);
+    EXPECT_EQ(case_json.at("config_hash"), case_hash(spec.resolved));
+    const json status = read_json_file(folder / "status.json");
+    EXPECT_EQ(status.at("status"), "complete");
+    EXPECT_GT(status.at("runtime_s").get<double>(), 0.0);
+    EXPECT_FALSE(fs::exists(folder / "checkpoint.bin"));  // removed once complete
+
+    const CsvTable series = read_csv_table(folder / "series.csv");
+    std::vector<std::string> columns;
+    for (const auto& c : engine::ValveSeriesRecorder::columns()) columns.push_back(c.name);
+    EXPECT_EQ(series.names, columns);
+    const bool steady = spec.config.time.mode == TimeMode::steady;
+    EXPECT_EQ(series.rows(), steady ? 2u : 200u);
+
+    const CsvTable sections = read_csv_table(folder / "sections.csv");
+    EXPECT_EQ(sections.names, (std::vector<std::string>{"step", "t", "x", "Q", "p_mean", "u_max", "a_jet", "energy_flux"}));
+    const SectionPlan plan = plan_sections(spec.config);
+    // The last cycle: steps 100..200 (101 steps) of every section; the steady state twice.
+    EXPECT_EQ(sections.rows(), plan.x.size() * (steady ? 2u : 101u));
+    for (std::size_t k = 0; k < plan.x.size(); ++k) EXPECT_EQ(sections.column("x")[k], plan.x[k]);
+
+    const CsvTable axis = read_csv_table(folder / "axis.csv");
+    EXPECT_EQ(axis.names, (std::vector<std::string>{"step", "t", "x", "ux", "p", "p_total"}));
+    EXPECT_GT(axis.rows(), 0u);
+    const CsvTable profiles = read_csv_table(folder / "profiles.csv");
+    EXPECT_EQ(profiles.names, (std::vector<std::string>{"x", "t", "y", "ux", "uy", "p"}));
+    EXPECT_EQ(profiles.column("y").front(), -profiles.column("y")[plan.samples - 1 + plan.samples - 1]);
+
+    const json indices = read_json_file(folder / "indices.json");
+    EXPECT_EQ(indices.at("case"), spec.name);
+    for (const QuantityInfo& q : kQuantities) {
+      const json& entry = indices.at("quantities").at(std::string(q.key));
+      EXPECT_EQ(entry.at("unit"), std::string(q.unit)) << q.key;
+      EXPECT_TRUE(entry.contains("clinical") && entry.contains("minus") && entry.contains("plus")) << q.key;
+    }
+    for (const char* k : {"inlet", "outlet", "viscous", "valve", "time", "pstab", "supg", "backflow", "structure",
+                          "clamp", "kinetic_change", "structure_change", "residual"})
+      EXPECT_TRUE(indices.at("energy_cycle").contains(k)) << k;
+    // The energy identity closes over the cycle (P_num integrates to round-off).
+    const json& e = indices.at("energy_cycle");
+    EXPECT_LT(std::abs(e.at("residual").get<double>()), 1e-8 * e.at("inlet").get<double>());
+    EXPECT_GT(indices.at("quantities").at("el_true").at("value").get<double>(), 0.0);
+
+    // Every dataset of the .pvd exists.
+    const std::string pvd = read_text(folder / "fields.pvd");
+    std::size_t at = 0;
+    int datasets = 0;
+    while ((at = pvd.find("file=\"", at)) != std::string::npos) {
+      at += 6;
+      const std::string file = pvd.substr(at, pvd.find('"', at) - at);
+      EXPECT_TRUE(fs::exists(folder / file)) << file;
+      ++datasets;
+    }
+    EXPECT_GE(datasets, 2);
+  }
+}
+
+TEST_F(StudyContract, ARerunSkipsCompleteCasesAndReproducesTheNumbers) {
+  const std::string before = read_text(output_ / "mild" / "series.csv");
+  const json summary_before = read_json_file(output_ / "summary.json");
+  StudyOptions options;
+  options.output = output_;
+  options.jobs = 2;
+  options.quiet = true;
+  options.report = false;
+  EXPECT_EQ(run_study(protocol_, "contract.json", options), 0);
+  EXPECT_EQ(read_text(output_ / "mild" / "series.csv"), before);
+  json a = summary_before, b = read_json_file(output_ / "summary.json");
+  a.erase("run");
+  b.erase("run");
+  EXPECT_EQ(a, b);
+}
+
+TEST(StudyResume, AKilledCaseResumesFromItsCheckpointBitIdentically) {
+  const Protocol protocol = parse_protocol(short_pulse_protocol(), "contract");
+  // severe: θ_block 88° (the stop is reached near step 70), checkpoints every 37 steps.
+  const CaseSpec& spec = protocol.cases[1];
+  const fs::path reference = fresh_folder("reference"), killed = fresh_folder("killed");
+  ASSERT_TRUE(run_case({spec.name, spec.grade, spec.config, spec.resolved, reference}).complete);
+
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    run_case({spec.name, spec.grade, spec.config, spec.resolved, killed});
+    _exit(0);
+  }
+  // Kill it as soon as the first checkpoint is there (step 37, a step that is not a fluid
+  // refactorisation step: those are 1, 11, 21, ...).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(killed / "checkpoint.bin") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(fs::exists(killed / "checkpoint.bin"));
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the case finished before it could be killed";
+  EXPECT_EQ(read_json_file(killed / "status.json").at("status"), "running");
+  EXPECT_FALSE(fs::exists(killed / "series.csv"));  // only series.csv.partial: never trusted
+
+  const CaseOutcome resumed = run_case({spec.name, spec.grade, spec.config, spec.resolved, killed});
+  ASSERT_TRUE(resumed.complete) << resumed.reason;
+  EXPECT_TRUE(resumed.resumed);
+  for (const char* file : {"series.csv", "sections.csv", "axis.csv", "profiles.csv", "indices.json", "fields.pvd"})
+    EXPECT_EQ(read_text(killed / file), read_text(reference / file)) << file;
+}
+
+TEST(StudyLimits, AWallTimeLimitFailsTheCaseWithItsReason) {
+  json protocol = short_pulse_protocol();
+  protocol["cases"] = json::array({protocol["cases"][0]});
+  protocol["cases"][0]["limits"] = {{"wall_time_s", 0.5}};
+  protocol["cases"][0]["time"] = {{"cycles", 50}};
+  protocol.erase("checks");
+  const Protocol p = parse_protocol(protocol, "limits");
+  const CaseSpec& spec = p.cases[0];
+  const fs::path folder = fresh_folder("limit");
+  const CaseOutcome outcome = run_case({spec.name, spec.grade, spec.config, spec.resolved, folder});
+  EXPECT_FALSE(outcome.complete);
+  EXPECT_NE(outcome.reason.find("limits.wall_time_s"), std::string::npos) << outcome.reason;
+  const json status = read_json_file(folder / "status.json");
+  EXPECT_EQ(status.at("status"), "failed");
+  EXPECT_EQ(status.at("reason"), outcome.reason);
+}
