@@ -1,12 +1,18 @@
 #!/usr/bin/env bash
-# Sets everything up and runs the test suite. Default: the `quick` label (what CI runs);
-# `scripts/test.sh long` runs the long tests (convergence tables, whole-paper runs).
+# Sets everything up and runs the test suite. Default: the `quick` label (what CI runs), then
+# the ranking guard: the coarse study protocols/ci_quick.json must rank the stenosis grades the
+# way its checks say (exit code 3 names every broken ranking). `scripts/test.sh long` runs the
+# long tests (convergence tables, whole-paper runs) instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 label="${1:-quick}"
 scripts/setup.sh
-cd build
 # The long label holds whole-paper runs (each Test 1 case over t in [0, 4] runs for tens of
 # minutes on this 2-core machine): allow them 2 hours each.
 timeout=$([ "$label" = long ] && echo 7200 || echo 1800)
-ctest -L "^${label}\$" -j "$(nproc)" --output-on-failure --timeout "$timeout"
+(cd build && ctest -L "^${label}\$" -j "$(nproc)" --output-on-failure --timeout "$timeout")
+if [ "$label" = quick ]; then
+  # A fresh folder: the guard must be computed by this build, not skipped from an older run.
+  rm -rf build/ci_quick
+  OPENBLAS_NUM_THREADS=1 build/study/study protocols/ci_quick.json --output build/ci_quick
+fi

@@ -4,7 +4,16 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 file(GLOB STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM STUDY_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+# The code version the results are stamped with: project version + hash of the sources.
+set(CODE_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/study/code_version.hpp)
+add_custom_target(avs_code_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${CODE_VERSION_HEADER}
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/code_hash.cmake
+  BYPRODUCTS ${CODE_VERSION_HEADER}
+  COMMENT "Hashing the sources for the code version")
 add_library(avs_study ${STUDY_SOURCES})
+add_dependencies(avs_study avs_code_version)
+target_include_directories(avs_study PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(avs_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(avs_study PUBLIC avs_engine avs_indices nlohmann_json::nlohmann_json)
 if(TARGET avs_reports)

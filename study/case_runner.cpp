@@ -12,6 +12,7 @@
 #include "engine/run/valve_run.hpp"
 #include "study/case_indices.hpp"
 #include "study/case_setup.hpp"
+#include "study/code_version.hpp"
 #include "study/config_hash.hpp"
 #include "study/json_io.hpp"
 #include "study/section_plan.hpp"
@@ -202,7 +203,7 @@ long run_steady(const CaseJob& job, double& runtime) {
 
 }  // namespace
 
-std::string code_version() { return AVS_VERSION; }
+std::string code_version() { return AVS_CODE_VERSION; }
 
 std::string case_hash(const json& resolved) { return config_hash(resolved.dump(), code_version()); }
 

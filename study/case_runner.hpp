@@ -39,8 +39,8 @@ struct CaseOutcome {
   long steps = 0;
 };
 
-// The version the results are stamped with (the project version; a rerun with another one
-// recomputes every case).
+// The version the results are stamped with: the project version and a hash of the engine,
+// indices and study sources ("0.1.0+1a2b3c4d5e6f"); a rerun with another one recomputes every case.
 std::string code_version();
 // The hash of the case's computation (config + code version), as in case.json.
 std::string case_hash(const nlohmann::json& resolved);

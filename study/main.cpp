@@ -2,7 +2,7 @@
 // (docs/protocols.md) concurrently and writes the results (docs/results.md), the summary with
 // the ranking guard, and the HTML report; `study report DIR` rebuilds summary and report of an
 // existing study folder without running anything.
-// Exit codes: 0 success, 1 a case failed, 2 invalid input (nothing was run), 3 a broken ranking,
+// Exit codes: 0 success, 1 a case failed, 2 invalid input or usage (nothing was run), 3 a broken ranking,
 // 130 interrupted (finished cases are kept, the others resume on a rerun).
 #include <CLI/CLI.hpp>
 #include <unistd.h>
@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "engine/common/errors.hpp"
+#include "study/case_runner.hpp"
 #include "study/protocol.hpp"
 #include "study/study_run.hpp"
 
@@ -28,13 +29,13 @@ int main(int argc, char** argv) {
   CLI::App app{"Aortic valve stenosis study harness: runs the cases of a JSON protocol (docs/protocols.md), computes "
                "the clinical indices next to the true energy loss, checks that they rank the stenosis grades, and "
                "writes an HTML report."};
-  app.set_version_flag("--version", std::string(AVS_VERSION));
+  app.set_version_flag("--version", "study " + study::code_version());
   std::filesystem::path protocol_file, output, report_dir;
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   int jobs = static_cast<int>(cores);
   bool quiet = false, no_report = false;
-  app.add_option("protocol", protocol_file, "protocol file (JSON), e.g. protocols/stenosis_grades.json")
-      ->check(CLI::ExistingFile);
+  // Not checked by CLI11: an unreadable protocol is reported by the protocol reader (exit code 2).
+  app.add_option("protocol", protocol_file, "protocol file (JSON), e.g. protocols/stenosis_grades.json");
   app.add_option("-o,--output", output, "study folder (default results/<protocol name>)");
   app.add_option("-j,--jobs", jobs, "cases run at once (one single-threaded worker each)")
       ->check(CLI::PositiveNumber)
@@ -45,7 +46,12 @@ int main(int argc, char** argv) {
   report->add_option("folder", report_dir, "study folder (holds protocol.json and summary.json)")
       ->required()
       ->check(CLI::ExistingDirectory);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints help, the version or the usage error
+    return code == 0 ? 0 : 2;      // a usage error is invalid input
+  }
 
   try {
     if (report->parsed()) return study::rebuild_report(report_dir, quiet);

@@ -1,0 +1,77 @@
+// The `study` command line: --version, --help, and bad input stopping before anything runs
+// with exit code 2 and a message naming the JSON path and the value.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& arguments) {
+  const std::string command = std::string(AVS_STUDY_EXE) + " " + arguments + " 2>&1";
+  Result r;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 512> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path write_protocol(const std::string& name, const std::string& text) {
+  const fs::path file = fs::temp_directory_path() / (name + "_" + std::to_string(getpid()) + ".json");
+  std::ofstream(file) << text;
+  return file;
+}
+
+}  // namespace
+
+TEST(StudyCli, VersionAndHelp) {
+  const Result version = run("--version");
+  EXPECT_EQ(version.code, 0);
+  EXPECT_EQ(version.output.rfind("study 0.", 0), 0u) << version.output;
+  EXPECT_NE(version.output.find('+'), std::string::npos);  // the source hash
+  const Result help = run("--help");
+  EXPECT_EQ(help.code, 0);
+  for (const char* option : {"--jobs", "--output", "--quiet", "report"}) EXPECT_NE(help.output.find(option), std::string::npos);
+}
+
+TEST(StudyCli, AnOutOfRangeValueStopsTheStudyNamingItsPath) {
+  const fs::path output = fs::temp_directory_path() / ("avs_cli_" + std::to_string(getpid()));
+  const fs::path file = write_protocol("bad_block", R"({
+    "base": {"mesh": {"h": 0.0625}},
+    "cases": [{"name": "a", "valve": {"block_deg": 10}}, {"name": "b", "valve": {"block_deg": 20}},
+              {"name": "c", "valve": {"block_deg": 95}}]})");
+  const Result r = run(file.string() + " --output " + output.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("cases[2].valve.block_deg = 95"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(output));  // nothing ran, nothing was written
+}
+
+TEST(StudyCli, ATypoAnUnreadableFileAndABadNameAreInvalidInput) {
+  const fs::path typo = write_protocol("typo", R"({"base": {"valve": {"blok_deg": 10}}})");
+  Result r = run(typo.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("base.valve.blok_deg"), std::string::npos) << r.output;
+  r = run("/nonexistent/protocol.json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/nonexistent/protocol.json"), std::string::npos) << r.output;
+  const fs::path escape = write_protocol("escape", R"({"cases": [{"name": "../x"}]})");
+  r = run(escape.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("cases[0].name = \"../x\""), std::string::npos) << r.output;
+  r = run("--jobs 0 x.json");
+  EXPECT_EQ(r.code, 2);
+}
