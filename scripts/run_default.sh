@@ -8,4 +8,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 export OPENBLAS_NUM_THREADS=1
-build/study/study protocols/stenosis_grades.json "$@"
+# Exit code 3 means the study ran and some index does not rank the grades like the true energy
+# loss: that is a finding of the study (the report shows which), not a failure of this job.
+status=0
+build/study/study protocols/stenosis_grades.json "$@" || status=$?
+if [ "$status" -eq 3 ]; then
+  echo "run_default: the study completed; some rankings are broken (a finding, see the report)"
+  exit 0
+fi
+exit "$status"

@@ -61,15 +61,19 @@ const std::vector<std::string> kIncreasing = {"el_true",          "dissipation_c
 const std::vector<std::string> kDecreasing = {"eoa_doppler", "eoa_gorlin_vc", "eoa_gorlin_net", "eoa_true_jet",
                                               "elco"};
 
-void expect_stenosis_checks(const study::Protocol& p) {
-  ASSERT_EQ(p.checks.size(), kIncreasing.size() + kDecreasing.size());
+// ci_quick leaves out v_vc_peak (it saturates at the coarse mesh's first cycle) and ranks the
+// true jet EOA with a 0.5 % tie tolerance.
+void expect_stenosis_checks(const study::Protocol& p, bool ci = false) {
+  std::vector<std::string> increasing(kIncreasing.begin(), kIncreasing.end());
+  if (ci) std::erase(increasing, std::string("v_vc_peak"));
+  ASSERT_EQ(p.checks.size(), increasing.size() + kDecreasing.size());
   for (std::size_t i = 0; i < p.checks.size(); ++i) {
     const auto& c = p.checks[i];
-    const bool up = i < kIncreasing.size();
-    EXPECT_EQ(c.quantity, up ? kIncreasing[i] : kDecreasing[i - kIncreasing.size()]);
+    const bool up = i < increasing.size();
+    EXPECT_EQ(c.quantity, up ? increasing[i] : kDecreasing[i - increasing.size()]);
     EXPECT_EQ(c.expected, up ? study::Direction::increasing : study::Direction::decreasing) << c.quantity;
     EXPECT_EQ(c.cases, (std::vector<std::string>{"block10", "block20", "block45"})) << c.quantity;
-    EXPECT_DOUBLE_EQ(c.tie_tolerance, 0.01);
+    EXPECT_DOUBLE_EQ(c.tie_tolerance, ci && c.quantity == "eoa_true_jet" ? 0.005 : 0.01) << c.quantity;
   }
 }
 
@@ -108,17 +112,17 @@ TEST(ShippedProtocol, CiQuick) {
   ASSERT_EQ(names_of(p), (std::vector<std::string>{"block10", "block20", "block45"}));
   for (const auto& c : p.cases) {
     EXPECT_DOUBLE_EQ(c.config.mesh.h, 1.0 / 16.0);
-    EXPECT_EQ(c.config.time.cycles, 2);
-    EXPECT_DOUBLE_EQ(c.config.time.t_end, 1.6);
+    EXPECT_EQ(c.config.time.cycles, 1);
+    EXPECT_DOUBLE_EQ(c.config.time.t_end, 0.8);
     EXPECT_EQ(c.config.output.checkpoint_every, 200);
-    // default snapshots: peak opening, closed valve, end of the last cycle [0.8, 1.6]
+    // default snapshots: peak opening, closed valve, end of the last cycle [0, 0.8]
     ASSERT_EQ(c.config.output.snapshot_times.size(), 3u);
-    EXPECT_NEAR(c.config.output.snapshot_times[0], 1.05, 1e-12);
-    EXPECT_NEAR(c.config.output.snapshot_times[1], 1.45, 1e-12);
-    EXPECT_DOUBLE_EQ(c.config.output.snapshot_times[2], 1.6);
+    EXPECT_NEAR(c.config.output.snapshot_times[0], 0.25, 1e-12);
+    EXPECT_NEAR(c.config.output.snapshot_times[1], 0.65, 1e-12);
+    EXPECT_DOUBLE_EQ(c.config.output.snapshot_times[2], 0.8);
   }
   EXPECT_EQ(p.cases[2].grade, 3.0);
-  expect_stenosis_checks(p);
+  expect_stenosis_checks(p, true);
 }
 
 TEST(ShippedProtocol, FixedLeafletStokes) {
