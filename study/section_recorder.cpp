@@ -61,8 +61,9 @@ SectionMeasure SectionRecorder::measure(const Eigen::VectorXd& state, int sectio
   m.mean_pressure = integrals.mean_pressure;
   m.peak_velocity = q.peak_velocity;
   m.jet_area = q.jet_area;
-  m.energy_flux = 2.0 * (integrals.pressure_work + config_.fluid.rho * integrals.kinetic_energy_flux -
-                         config_.fluid.eta * integrals.strain_work);
+  // Stokes flow (convection off) carries no kinetic energy flux in its energy balance.
+  const double kinetic = config_.fluid.convection ? config_.fluid.rho * integrals.kinetic_energy_flux : 0.0;
+  m.energy_flux = 2.0 * (integrals.pressure_work + kinetic - config_.fluid.eta * integrals.strain_work);
   if (keep_profile) current_profiles_[section] = std::move(sample);
   return m;
 }

@@ -5,6 +5,7 @@
 
 #include "engine/io/atomic_file.hpp"
 #include "study/case_runner.hpp"
+#include "study/config_hash.hpp"
 #include "study/json_io.hpp"
 #include "study/quantities.hpp"
 
@@ -48,10 +49,13 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
       entry["status"] = status.value("status", "missing");
       entry["reason"] = status.value("reason", "");
       entry["runtime_s"] = status.value("runtime_s", 0.0);
-      const bool current = status.value("config_hash", "") == case_hash(spec.resolved);
-      if (!current) {
+      // A summary describes the results as they are: the case must hold this configuration,
+      // computed by the code version it records (a rerun recomputes cases of an older version).
+      const std::string version = status.value("code_version", "");
+      entry["code_version"] = version;
+      if (status.value("config_hash", "") != config_hash(spec.resolved.dump(), version)) {
         entry["status"] = "stale";
-        entry["reason"] = "the case folder holds another configuration or code version";
+        entry["reason"] = "the case folder holds another configuration";
       }
       if (entry["status"] == "complete") {
         const json indices = read_json_file(folder / "indices.json");

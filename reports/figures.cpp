@@ -1,0 +1,467 @@
+#include "reports/figures.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+#include <tuple>
+
+#include "reports/error.hpp"
+#include "reports/fileio.hpp"
+#include "reports/plot.hpp"
+#include "reports/quantities.hpp"
+#include "reports/snapshot.hpp"
+
+namespace reports {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string unit_text(std::string u) {  // plain-text units for images
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"^2", "²"}, {"^3", "³"}}) {
+    std::size_t p = 0;
+    while ((p = u.find(from, p)) != std::string::npos) u.replace(p, from.size(), to), p += to.size();
+  }
+  return u;
+}
+
+std::string fmt(double v, int digits = 3) { return format_number(v, digits); }
+
+const std::vector<double>* column_or_null(const CaseData& c, const std::string& name) {
+  if (!c.series || !c.series->has(name)) return nullptr;
+  return &c.series->column(name);
+}
+
+// Rows of a long-format table whose `key` column equals `value` (within tol).
+std::vector<std::size_t> rows_where(const CsvTable& t, const std::string& key, double value, double tol) {
+  std::vector<std::size_t> out;
+  const auto& col = t.column(key);
+  for (std::size_t i = 0; i < col.size(); ++i)
+    if (std::abs(col[i] - value) <= tol) out.push_back(i);
+  return out;
+}
+
+std::vector<double> pick(const std::vector<double>& col, const std::vector<std::size_t>& rows) {
+  std::vector<double> out;
+  for (auto r : rows) out.push_back(col[r]);
+  return out;
+}
+
+double section(const CaseData& c, const std::string& key) {
+  if (!c.indices.contains("sections")) return std::nan("");
+  return json_number(c.indices["sections"], key, c.indices_file);
+}
+
+}  // namespace
+
+Image ImageSink::save(const cv::Mat& image, const std::string& name, std::string alt, std::string caption) {
+  std::vector<unsigned char> png;
+  if (!cv::imencode(".png", image, png, {cv::IMWRITE_PNG_COMPRESSION, 3}))
+    throw ReportError("cannot encode " + name + ".png");
+  write_file_atomically(dir_ / "img" / (name + ".png"),
+                        std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  ++count_;
+  written_.push_back(name + ".png");
+  return {"img/" + name + ".png", std::move(alt), std::move(caption)};
+}
+
+CaseStyles::CaseStyles(const StudyData& study) {
+  for (std::size_t i = 0; i < study.cases.size(); ++i) slot[study.cases[i].name] = i;
+}
+std::size_t CaseStyles::index(const CaseData& c) const {
+  auto it = slot.find(c.name);
+  return it == slot.end() ? 0 : it->second;
+}
+cv::Scalar CaseStyles::color(const CaseData& c) const { return palette(index(c)); }
+std::string CaseStyles::label(const CaseData& c) {
+  return c.name + " (grade " + format_number(c.grade, 3) + ")";
+}
+
+double spearman(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<std::pair<double, double>> pairs;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    if (std::isfinite(a[i]) && std::isfinite(b[i])) pairs.emplace_back(a[i], b[i]);
+  const std::size_t n = pairs.size();
+  if (n < 2) return std::nan("");
+  auto ranks = [&](bool first) {
+    std::vector<std::size_t> idx(n);
+    std::iota(idx.begin(), idx.end(), 0);
+    auto val = [&](std::size_t i) { return first ? pairs[i].first : pairs[i].second; };
+    std::sort(idx.begin(), idx.end(), [&](std::size_t i, std::size_t j) { return val(i) < val(j); });
+    std::vector<double> r(n);
+    for (std::size_t i = 0; i < n;) {
+      std::size_t j = i;
+      while (j + 1 < n && val(idx[j + 1]) == val(idx[i])) ++j;
+      for (std::size_t k = i; k <= j; ++k) r[idx[k]] = 0.5 * (i + j) + 1;
+      i = j + 1;
+    }
+    return r;
+  };
+  const auto ra = ranks(true), rb = ranks(false);
+  const double ma = std::accumulate(ra.begin(), ra.end(), 0.0) / n, mb = std::accumulate(rb.begin(), rb.end(), 0.0) / n;
+  double sab = 0, saa = 0, sbb = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sab += (ra[i] - ma) * (rb[i] - mb);
+    saa += (ra[i] - ma) * (ra[i] - ma);
+    sbb += (rb[i] - mb) * (rb[i] - mb);
+  }
+  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : std::nan("");
+}
+
+double figure6_time(const CaseData& c) {
+  if (!c.axis || c.axis->rows() == 0) return std::nan("");
+  const auto& t = c.axis->column("t");
+  for (double v : t)
+    if (std::abs(v - 2.67) <= 1e-6) return v;
+  return t.front();
+}
+
+std::vector<Image> figure5(const StudyData& study, const CaseStyles& styles, ImageSink& sink) {
+  struct Panel {
+    std::string column, name, title, ylabel, caption;
+  };
+  const std::vector<Panel> panels{
+      {"p_in", "fig5_p_in", "Inlet pressure p_in(t)", "p_in [dyn/cm²]",
+       "Paper Fig. 5 (top left): imposed inlet pressure (series.csv p_in)."},
+      {"tip_y", "fig5_tip_y", "Leaflet tip ordinate", "tip y [cm]",
+       "Paper Fig. 5 (top right): tip ordinate 1 − L sin θ (series.csv tip_y); the plateaus are the opening stops."},
+      {"P_valve", "fig5_p_valve", "Structure power P_valve", "P_valve [erg/(s·cm)]",
+       "Paper Fig. 5 (bottom left): power given by the fluid to the leaflet (series.csv P_valve)."},
+      {"P_visc", "fig5_p_visc", "Viscous dissipation P_visc", "P_visc [erg/(s·cm)]",
+       "Paper Fig. 5 (bottom right): viscous dissipation over the whole domain (series.csv P_visc)."}};
+  std::vector<Image> out;
+  for (const auto& p : panels) {
+    PlotSpec spec;
+    spec.size = {900, 620};  // shown two per row
+    spec.title = p.title;
+    spec.xlabel = "t [s]";
+    spec.ylabel = p.ylabel;
+    spec.y_zero = p.column != "tip_y";
+    for (const auto& c : study.cases) {
+      if (!c.complete()) continue;
+      const auto* y = column_or_null(c, p.column);
+      const auto* t = column_or_null(c, "t");
+      if (!y || !t) throw ReportError((c.dir / "series.csv").string() + ": no column '" + p.column + "' or 't'");
+      const std::size_t i = styles.index(c);
+      spec.series.push_back({CaseStyles::label(c), *t, *y, palette(i), line_style(i), Marker::none, 3, {}});
+    }
+    out.push_back(sink.save(line_plot(spec).image, p.name, p.title, p.caption));
+  }
+  return out;
+}
+
+Image figure6(const std::vector<const CaseData*>& cases, const CaseStyles& styles, ImageSink& sink,
+              const std::string& name) {
+  PlotSpec spec;
+  spec.xlabel = "x [cm]";
+  spec.ylabel = "pressure [dyn/cm²]";
+  std::set<double> times;
+  for (const CaseData* c : cases) {
+    if (!c->axis || c->axis->rows() == 0) continue;
+    const double t = figure6_time(*c);
+    times.insert(t);
+    const auto rows = rows_where(*c->axis, "t", t, 1e-12 * std::max(1.0, std::abs(t)));
+    const auto x = pick(c->axis->column("x"), rows);
+    const cv::Scalar color = styles.color(*c);
+    const std::string who = cases.size() > 1 ? c->name + ": " : "";
+    spec.series.push_back({who + "static p", x, pick(c->axis->column("p"), rows), color, LineStyle::solid, Marker::none, 3, {}});
+    spec.series.push_back({who + "total p + ρ/2|u|²", x, pick(c->axis->column("p_total"), rows), color, LineStyle::dashed,
+                           Marker::none, 3, {}});
+    const double vc = section(*c, "vena_contracta_x");
+    if (std::isfinite(vc)) spec.vlines.push_back({vc, who + "vena contracta", color, LineStyle::dotted});
+  }
+  std::string when;
+  for (double t : times) when += (when.empty() ? "" : ", ") + fmt(t, 4);
+  spec.title = "Pressure along the axis y = 0, t = " + when + " s";
+  if (cases.size() > 1) {  // colour = case, line style = quantity
+    for (const CaseData* c : cases) spec.legend.push_back({CaseStyles::label(*c), styles.color(*c), LineStyle::solid});
+    spec.legend.push_back({"static p", {30, 30, 30}, LineStyle::solid});
+    spec.legend.push_back({"total p + ρ/2|u|²", {30, 30, 30}, LineStyle::dashed});
+    spec.legend.push_back({"vena contracta", {30, 30, 30}, LineStyle::dotted});
+    spec.legend_right = true;
+  }
+  spec.y_zero = true;
+  const std::string caption =
+      "Paper Fig. 6: static pressure p and total pressure p + ρ/2|u|² along the axis (axis.csv) at the snapshot "
+      "t = " + when + " s (t = 2.67 s when the protocol has that snapshot, else its first); dotted: the vena "
+      "contracta x (indices.json sections.vena_contracta_x). The static pressure drops through the valve and "
+      "partly recovers; the total pressure does not recover.";
+  return sink.save(line_plot(spec).image, name, spec.title, caption);
+}
+
+std::vector<Image> index_vs_truth(const StudyData& study, const CaseStyles& styles, ImageSink& sink) {
+  std::vector<Image> out;
+  const auto cases = study.complete_by_grade();
+  if (cases.empty()) return out;
+  std::vector<double> truth;
+  for (const CaseData* c : cases) truth.push_back(c->value("el_true"));
+  const Json* rankings = study.summary.contains("rankings") && study.summary["rankings"].is_array()
+                             ? &study.summary["rankings"] : nullptr;
+  for (const auto& q : kQuantities) {
+    const std::string key(q.key);
+    if (key == "el_true") continue;
+    std::vector<double> y;
+    bool any = false;
+    for (const CaseData* c : cases) {
+      y.push_back(c->value(key));
+      any = any || std::isfinite(y.back());
+    }
+    if (!any) continue;
+    PlotSpec spec;
+    spec.size = {820, 640};
+    spec.title = key;
+    spec.xlabel = "true energy loss el_true [" + unit_text(cases.front()->unit("el_true")) + "]";
+    spec.ylabel = std::string(key) + " [" + unit_text(cases.front()->unit(key)) + "]";
+    Series line{"", truth, y, {150, 150, 150}, LineStyle::dotted, Marker::none, 2, {}};
+    spec.series.push_back(line);  // grade order
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const std::size_t s = styles.index(*cases[i]);
+      spec.series.push_back({CaseStyles::label(*cases[i]), {truth[i]}, {y[i]}, palette(s), LineStyle::none,
+                             marker_kind(s), 3, {}});
+    }
+    std::string note;
+    const Json* ranked = nullptr;
+    if (rankings)
+      for (const Json& r : *rankings)
+        if (r.is_object() && r.value("quantity", "") == key) ranked = &r;
+    if (ranked) {
+      const double rho = json_number(*ranked, "spearman_el_true", study.summary_file);
+      const bool mono = ranked->value("monotone", false);
+      spec.subtitle.push_back("Spearman ρ_s with el_true = " + (std::isfinite(rho) ? fmt(rho, 3) : std::string("n/a")) +
+                              " (summary.json)");
+      spec.subtitle.push_back("expected " + ranked->value("expected", std::string("?")) + " with grade: " +
+                              (mono ? "monotone" : "NOT monotone"));
+    } else {
+      const double rho = spearman(truth, y);
+      spec.subtitle.push_back("Spearman ρ_s with el_true = " + (std::isfinite(rho) ? fmt(rho, 3) : std::string("n/a")) +
+                              " (computed here; not ranked)");
+    }
+    out.push_back(sink.save(line_plot(spec).image, "truth_" + key, key + " against el_true",
+                            key + " (" + std::string(q.label) + ") against the true energy loss, one marker per "
+                            "complete case; the dotted line joins the cases in grade order."));
+  }
+  return out;
+}
+
+std::vector<Image> comparison_bars(const StudyData& study, ImageSink& sink) {
+  std::vector<Image> out;
+  const auto cases = study.complete_by_grade();
+  if (cases.empty()) return out;
+  auto chart = [&](const std::string& name, const std::string& title, const std::string& ylabel,
+                   const std::vector<std::pair<std::string, std::string>>& keys, const std::string& caption,
+                   std::vector<std::string> notes = {}) {
+    BarSpec spec;
+    spec.title = title;
+    spec.ylabel = ylabel;
+    spec.notes = std::move(notes);
+    for (const CaseData* c : cases) spec.categories.push_back(c->name + " (" + fmt(c->grade, 3) + ")");
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      BarSpec::Group g{keys[k].second, {}, palette(k)};
+      for (const CaseData* c : cases) g.values.push_back(c->value(keys[k].first));
+      spec.series.push_back(g);
+    }
+    out.push_back(sink.save(bar_chart(spec).image, name, title, caption));
+  };
+  const std::string cm = unit_text(cases.front()->unit("eoa_doppler"));
+  const std::string pu = unit_text(cases.front()->unit("tpg_catheter_mean"));
+  chart("eoa", "Effective orifice area by method", "EOA [" + cm + "] (planar width, full channel)",
+        {{"eoa_doppler", "Doppler (continuity)"}, {"eoa_gorlin_vc", "Gorlin, catheter (VC) TPG"},
+         {"eoa_gorlin_net", "Gorlin, net TPG"}, {"eoa_true_jet", "true jet area"}},
+        "EOA by Doppler continuity, by Gorlin with the catheter (vena contracta) and the net gradient, and the true "
+        "jet area at the vena contracta (summary.json quantities eoa_doppler, eoa_gorlin_vc, eoa_gorlin_net, "
+        "eoa_true_jet), per case in grade order.");
+  chart("tpg_mean", "Transvalvular pressure gradient, ejection mean", "TPG [" + pu + "]",
+        {{"tpg_catheter_mean", "catheter p_V − p_VC"}, {"tpg_doppler_mean", "Doppler ρ/2 (V_VC² − V_V²)"},
+         {"tpg_simplified_mean", "simplified 4 V_VC²"}, {"tpg_net_mean", "net p_V − p_A"}},
+        "Mean gradients over ejection: catheter (V to vena contracta), Doppler (Bernoulli with V_V), simplified "
+        "Doppler 4V² (drops V_V: biased at this scale, SPEC §4) and net (V to aorta, after recovery) "
+        "(tpg_*_mean).");
+  chart("tpg_peak", "Transvalvular pressure gradient, ejection peak", "TPG [" + pu + "]",
+        {{"tpg_catheter_peak", "catheter p_V − p_VC"}, {"tpg_doppler_peak", "Doppler ρ/2 (V_VC² − V_V²)"},
+         {"tpg_simplified_peak", "simplified 4 V_VC²"}, {"tpg_net_peak", "net p_V − p_A"}},
+        "Peak gradients over ejection (tpg_*_peak).");
+  chart("pressure_recovery", "Pressure recovery: simulated vs Garcia's theory", "pressure recovery [" + pu + "]",
+        {{"pressure_recovery", "simulated TPG_VC − TPG_net"}, {"pressure_recovery_theory", "theory ρ V_VC² r (1 − r)"}},
+        "Pressure recovery between the vena contracta and the aorta (pressure_recovery) against Garcia 2003's "
+        "theory (pressure_recovery_theory).");
+  chart("energy_loss", "Energy loss: estimates vs truth", "energy loss [" + pu + "]",
+        {{"el_true", "true (energy flux V → A)"}, {"el_garcia", "Garcia, Doppler EOA"},
+         {"el_garcia_true_jet", "Garcia, true jet area"}, {"tpg_net_mean", "net TPG (mean)"}},
+        "True energy loss (el_true) against Garcia's estimate with the Doppler EOA (el_garcia) and with the true "
+        "jet area (el_garcia_true_jet), with the mean net gradient for reference.");
+  return out;
+}
+
+Image energy_balance(const CaseData& c, ImageSink& sink) {
+  struct Term {
+    const char* key;
+    const char* label;
+    int kind;  // 0 source, 1 outflow, 2 physical sink, 3 numerical sink, 4 change, 5 residual
+  };
+  static const Term terms[] = {{"inlet", "inlet ∫P_in", 0},       {"outlet", "outlet ∫P_out", 1},
+                               {"viscous", "viscous ∫P_visc", 2}, {"valve", "valve ∫P_valve", 2},
+                               {"time", "time ∫D_time", 3},       {"pstab", "pressure stab. ∫D_pstab", 3},
+                               {"supg", "SUPG ∫D_supg", 3},       {"backflow", "backflow ∫D_backflow", 3},
+                               {"structure", "structure ∫D_struct", 3}, {"clamp", "clamp losses ∫P_clamp", 3},
+                               {"kinetic_change", "ΔE_k (fluid)", 4}, {"structure_change", "ΔE_s (leaflet)", 4},
+                               {"residual", "residual", 5}};
+  static const cv::Scalar kinds[] = {palette(0), palette(5), palette(1), palette(4), palette(3), {90, 90, 90}};
+  if (!c.indices.contains("energy_cycle") || !c.indices["energy_cycle"].is_object())
+    throw ReportError(c.indices_file.string() + ": no energy_cycle object");
+  const Json& e = c.indices["energy_cycle"];
+  HBarSpec spec;
+  spec.size = {1000, 760};  // shown two per row on the index
+  spec.title = "Energy balance, last cycle: " + c.name;
+  spec.xlabel = "energy per unit depth [erg/cm]";
+  for (const auto& t : terms) {
+    spec.labels.push_back(t.label);
+    spec.values.push_back(json_number(e, t.key, c.indices_file));
+    spec.colors.push_back(kinds[t.kind]);
+  }
+  spec.legend = {{"input", kinds[0]}, {"outflow", kinds[1]}, {"physical sink", kinds[2]},
+                 {"numerical sink", kinds[3]}, {"energy change", kinds[4]}, {"residual", kinds[5]}};
+  const double visc = json_number(e, "viscous", c.indices_file);
+  double num = 0;
+  for (const char* k : {"time", "pstab", "supg", "backflow", "structure", "clamp"}) {
+    const double v = json_number(e, k, c.indices_file);
+    if (std::isfinite(v)) num += v;
+  }
+  if (std::isfinite(visc) && visc != 0)
+    spec.notes.push_back("numerical / viscous = " + fmt(100 * num / visc, 3) + " %");
+  return sink.save(hbar_chart(spec).image, c.name + "_energy", "energy balance of " + c.name,
+                   "Every term of the energy balance over the last cycle (indices.json energy_cycle): inlet − outlet "
+                   "= viscous + valve + numerical dissipation (time, pressure stabilisation, SUPG, backflow, "
+                   "structure, clamp) + ΔE_k + ΔE_s + residual.");
+}
+
+std::vector<SnapshotImages> case_snapshots(const CaseData& c, ImageSink& sink) {
+  std::vector<SnapshotImages> out;
+  // Pair each fluid dataset with the leaflet dataset of the same time.
+  int k = 0;
+  for (const auto& e : c.snapshots) {
+    if (e.part != 0) continue;
+    const PvdEntry* leaf = nullptr;
+    for (const auto& l : c.snapshots)
+      if (l.part == 1 && l.time == e.time) leaf = &l;
+    const TriMesh mesh = read_vtu(e.file);
+    std::optional<Polyline> line;
+    if (leaf) line = read_vtp(leaf->file);
+    SnapshotImages s;
+    s.time = e.time;
+    SnapshotOptions o;
+    o.title = c.name + ": pressure and velocity, t = " + fmt(e.time, 4) + " s";
+    const std::string base = c.name + "_snap" + std::to_string(k);
+    const std::string src = e.file.filename().string() + (leaf ? " + " + leaf->file.filename().string() : "");
+    s.pressure = sink.save(render_snapshot(mesh, line ? &*line : nullptr, o, e.file).image, base + "_p",
+                           o.title, "Pressure (colours) and velocity (arrows) at t = " + fmt(e.time, 4) +
+                                        " s, mirrored about the axis; black: the leaflet (" + src + ").");
+    o.field = SnapshotField::vorticity;
+    o.arrows = false;
+    o.title = c.name + ": vorticity, t = " + fmt(e.time, 4) + " s";
+    s.vorticity = sink.save(render_snapshot(mesh, line ? &*line : nullptr, o, e.file).image, base + "_w", o.title,
+                            "Vorticity at t = " + fmt(e.time, 4) + " s (" + src + "); purple clockwise, green "
+                            "counter-clockwise; the mirrored half has the opposite sign.");
+    out.push_back(std::move(s));
+    ++k;
+  }
+  return out;
+}
+
+std::vector<Image> case_series(const CaseData& c, ImageSink& sink) {
+  std::vector<Image> out;
+  const auto* t = column_or_null(c, "t");
+  if (!t) throw ReportError((c.dir / "series.csv").string() + ": no column 't'");
+  auto plot = [&](const std::string& name, const std::string& title, const std::string& ylabel,
+                  const std::vector<std::pair<std::string, std::string>>& cols, const std::string& caption) {
+    PlotSpec spec;
+    spec.size = {900, 620};  // shown two per row
+    spec.title = title;
+    spec.xlabel = "t [s]";
+    spec.ylabel = ylabel;
+    spec.y_zero = true;
+    std::size_t i = 0;
+    for (const auto& [col, label] : cols) {
+      const auto* y = column_or_null(c, col);
+      if (!y) continue;
+      spec.series.push_back({label, *t, *y, palette(i), line_style(i), Marker::none, 3, {}});
+      ++i;
+    }
+    if (spec.series.empty()) return;
+    out.push_back(sink.save(line_plot(spec).image, c.name + "_" + name, title, caption));
+  };
+  plot("theta", "Leaflet angle θ(t)", "θ [deg]", {{"theta", "θ"}},
+       "Leaflet angle (series.csv theta): 90° closed, the opening stop at θ_block.");
+  plot("flow", "Flow rates", "Q [cm²/s]", {{"Q_in", "Q_in (inlet)"}, {"Q_valve", "Q_valve (hinge section)"}, {"Q_out", "Q_out (outlet)"}},
+       "Flow rates of the half channel through the inlet, the hinge section and the outlet (series.csv).");
+  plot("power", "Energy rates", "power [erg/(s·cm)]",
+       {{"P_in", "P_in"}, {"P_out", "P_out"}, {"P_visc", "P_visc"}, {"P_valve", "P_valve"}, {"D_pstab", "D_pstab"}, {"D_time", "D_time"}},
+       "Energy rates of the fluid budget (series.csv): input, outflow, viscous dissipation, valve power, pressure "
+       "stabilisation and time-discretisation dissipation.");
+  // Section quantities along x at the peak-flow step (sections.csv): the true jet area and the
+  // section-mean pressure, with the vena contracta and the V / A sections marked.
+  if (c.sections && c.sections->rows() > 0) {
+    const double tp = json_number(c.indices, "peak_flow_time", c.indices_file);
+    const auto& ts = c.sections->column("t");
+    double best = ts.front();
+    for (double v : ts)
+      if (std::isfinite(tp) && std::abs(v - tp) < std::abs(best - tp)) best = v;
+    auto rows = rows_where(*c.sections, "t", best, 0);
+    const auto& xs = c.sections->column("x");
+    std::sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) { return xs[a] < xs[b]; });
+    std::vector<VLine> marks;
+    const std::pair<const char*, const char*> named[] = {{"ventricle_x", "ventricle V"}, {"vena_contracta_x", "vena contracta"},
+                                                         {"aorta_x", "aorta A"}};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double x = section(c, named[k].first);
+      if (std::isfinite(x)) marks.push_back({x, named[k].second, palette(k + 1), k == 1 ? LineStyle::dotted : LineStyle::dashed});
+    }
+    for (const auto& [col, title, ylabel] : {std::tuple<const char*, const char*, const char*>{"a_jet", "True jet area along x at peak flow", "A_jet [cm]"},
+                                             {"p_mean", "Section-mean pressure along x at peak flow", "p_mean [dyn/cm²]"}}) {
+      if (!c.sections->has(col)) continue;
+      PlotSpec spec;
+      spec.size = {900, 620};
+      spec.title = title;
+      spec.subtitle = {"t = " + fmt(best, 4) + " s (sections.csv, step nearest peak_flow_time)"};
+      spec.xlabel = "x [cm]";
+      spec.ylabel = ylabel;
+      spec.vlines = marks;
+      double lo = xs[rows.front()], hi = xs[rows.back()];
+      for (const auto& m : marks) lo = std::min(lo, m.x), hi = std::max(hi, m.x);
+      const double pad = 0.04 * (hi - lo > 0 ? hi - lo : 1.0);
+      spec.xrange = std::make_pair(lo - pad, hi + pad);  // the V and A marks stay visible
+      spec.series.push_back({std::string(col), pick(xs, rows), pick(c.sections->column(col), rows), palette(0), LineStyle::solid,
+                             Marker::circle, 3, {}});
+      out.push_back(sink.save(line_plot(spec).image, c.name + "_sections_" + col, title,
+                              std::string(title) + ": every section of sections.csv at the peak-flow step; dashed: the "
+                              "ventricle and aorta sections, dotted: the vena contracta (indices.json sections)."));
+    }
+  }
+  // Profiles at V, VC, A (profiles.csv), told apart by x.
+  if (c.profiles && c.profiles->rows() > 0) {
+    PlotSpec spec;
+    spec.size = {900, 620};
+    spec.title = "Velocity profiles at peak ejection flow";
+    spec.xlabel = "u_x [cm/s]";
+    spec.ylabel = "y [cm]";
+    const auto& x = c.profiles->column("x");
+    std::vector<double> xs;
+    for (double v : x)
+      if (std::find(xs.begin(), xs.end(), v) == xs.end()) xs.push_back(v);
+    static const char* names[] = {"ventricle V", "vena contracta VC", "aorta A"};
+    for (std::size_t k = 0; k < xs.size(); ++k) {
+      const auto rows = rows_where(*c.profiles, "x", xs[k], 0);
+      spec.series.push_back({std::string(k < 3 ? names[k] : "section") + ", x = " + fmt(xs[k], 3) + " cm",
+                             pick(c.profiles->column("ux"), rows), pick(c.profiles->column("y"), rows), palette(k),
+                             line_style(k), marker_kind(k), 3, {}});
+    }
+    out.push_back(sink.save(line_plot(spec).image, c.name + "_profiles", spec.title,
+                            "Full-channel profiles of u_x at the sections V, VC and A at the peak-ejection-flow step "
+                            "(profiles.csv)."));
+  }
+  return out;
+}
+
+}  // namespace reports

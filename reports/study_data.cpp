@@ -1,0 +1,151 @@
+#include "reports/study_data.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <regex>
+
+#include "reports/error.hpp"
+#include "reports/fileio.hpp"
+#include "reports/quantities.hpp"
+
+namespace reports {
+
+namespace fs = std::filesystem;
+
+Json load_json(const fs::path& file, bool versioned) {
+  const std::string text = read_file(file);
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::exception& e) {
+    throw ReportError(file.string() + ": malformed JSON: " + e.what());
+  }
+  if (!j.is_object()) throw ReportError(file.string() + ": expected a JSON object");
+  if (versioned) {
+    if (!j.contains("schema_version") || !j["schema_version"].is_number())
+      throw ReportError(file.string() + ": no schema_version");
+    if (static_cast<int>(j["schema_version"].get<double>()) != 1)
+      throw ReportError(file.string() + ": schema_version " + j["schema_version"].dump() +
+                        " is not supported (the reports read schema_version 1)");
+  }
+  return j;
+}
+
+double json_number(const Json& j, const std::string& key, const fs::path& file) {
+  if (!j.is_object() || !j.contains(key) || j[key].is_null()) return std::numeric_limits<double>::quiet_NaN();
+  if (!j[key].is_number()) throw ReportError(file.string() + ": '" + key + "' is not a number");
+  return j[key].get<double>();
+}
+
+std::string json_string(const Json& j, const std::string& key, const fs::path& file) {
+  if (!j.is_object() || !j.contains(key) || j[key].is_null()) return "";
+  if (!j[key].is_string()) throw ReportError(file.string() + ": '" + key + "' is not a string");
+  return j[key].get<std::string>();
+}
+
+namespace {
+
+double number_or_nan(const Json& j) {
+  return j.is_number() ? j.get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+const Json* quantity_entry(const Json& indices, const std::string& key) {
+  if (!indices.is_object() || !indices.contains("quantities")) return nullptr;
+  const Json& q = indices["quantities"];
+  if (!q.is_object() || !q.contains(key) || !q[key].is_object()) return nullptr;
+  return &q[key];
+}
+
+}  // namespace
+
+double CaseData::value(const std::string& key) const {
+  if (entry.contains("quantities") && entry["quantities"].is_object() && entry["quantities"].contains(key))
+    return number_or_nan(entry["quantities"][key]);
+  if (const Json* q = quantity_entry(indices, key); q && q->contains("value")) return number_or_nan((*q)["value"]);
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+double CaseData::clinical(const std::string& key) const {
+  if (entry.contains("clinical") && entry["clinical"].is_object() && entry["clinical"].contains(key))
+    return number_or_nan(entry["clinical"][key]);
+  if (const Json* q = quantity_entry(indices, key); q && q->contains("clinical")) return number_or_nan((*q)["clinical"]);
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string CaseData::unit(const std::string& key) const {
+  if (const Json* q = quantity_entry(indices, key); q && q->contains("unit") && (*q)["unit"].is_string())
+    return (*q)["unit"].get<std::string>();
+  const QuantityInfo* info = find_quantity(key);
+  return info ? std::string(info->unit) : "";
+}
+
+std::string CaseData::clinical_unit(const std::string& key) const {
+  if (const Json* q = quantity_entry(indices, key); q && q->contains("clinical_unit") && (*q)["clinical_unit"].is_string())
+    return (*q)["clinical_unit"].get<std::string>();
+  const QuantityInfo* info = find_quantity(key);
+  return info ? std::string(info->clinical) : "";
+}
+
+std::vector<const CaseData*> StudyData::complete_by_grade() const {
+  std::vector<const CaseData*> out;
+  for (const auto& c : cases)
+    if (c.complete()) out.push_back(&c);
+  std::stable_sort(out.begin(), out.end(), [](const CaseData* a, const CaseData* b) { return a->grade < b->grade; });
+  return out;
+}
+
+StudyData load_study(const fs::path& dir) {
+  StudyData s;
+  s.dir = dir;
+  s.summary_file = dir / "summary.json";
+  s.summary = load_json(s.summary_file);
+  const fs::path& sf = s.summary_file;
+  if (fs::exists(dir / "protocol.json")) s.protocol = load_json(dir / "protocol.json", false);
+  if (!s.summary.contains("protocol") || !s.summary["protocol"].is_object())
+    throw ReportError(sf.string() + ": no \"protocol\" object");
+  s.name = json_string(s.summary["protocol"], "name", sf);
+  s.description = json_string(s.summary["protocol"], "description", sf);
+  s.protocol_file = json_string(s.summary["protocol"], "file", sf);
+  s.code_version = json_string(s.summary, "code_version", sf);
+  if (!s.summary.contains("cases") || !s.summary["cases"].is_array())
+    throw ReportError(sf.string() + ": no \"cases\" array");
+  static const std::regex case_name("^[A-Za-z0-9_.-]+$");
+  for (const Json& e : s.summary["cases"]) {
+    CaseData c;
+    c.entry = e;
+    c.name = json_string(e, "name", sf);
+    if (!std::regex_match(c.name, case_name) || c.name[0] == '.')
+      throw ReportError(sf.string() + ": bad case name '" + c.name + "' (expected [A-Za-z0-9_.-]+, not starting with '.')");
+    c.grade = json_number(e, "grade", sf);
+    c.status = json_string(e, "status", sf);
+    if (c.status != "complete" && c.status != "failed" && c.status != "running")
+      throw ReportError(sf.string() + ": case " + c.name + ": bad status '" + c.status + "'");
+    c.reason = json_string(e, "reason", sf);
+    c.runtime_s = json_number(e, "runtime_s", sf);
+    std::string sub = json_string(e, "directory", sf);
+    if (sub.empty()) sub = c.name;
+    if (fs::path(sub).is_absolute() || sub.find("..") != std::string::npos)
+      throw ReportError(sf.string() + ": case " + c.name + ": directory must be relative and inside the study");
+    c.dir = dir / sub;
+    if (fs::exists(c.dir / "status.json")) c.status_json = load_json(c.dir / "status.json");
+    if (fs::exists(c.dir / "case.json")) c.case_json = load_json(c.dir / "case.json");
+    if (c.complete()) {
+      if (!fs::exists(c.dir / "status.json")) throw ReportError((c.dir / "status.json").string() + ": missing");
+      c.indices_file = c.dir / "indices.json";
+      c.indices = load_json(c.indices_file);
+      c.series = read_csv(c.dir / "series.csv");
+      c.axis = read_csv(c.dir / "axis.csv");
+      if (fs::exists(c.dir / "sections.csv")) c.sections = read_csv(c.dir / "sections.csv");
+      if (fs::exists(c.dir / "profiles.csv")) c.profiles = read_csv(c.dir / "profiles.csv");
+      c.snapshots = read_pvd(c.dir / "fields.pvd");
+      for (const auto& p : c.snapshots)
+        if (!fs::exists(p.file))
+          throw ReportError((c.dir / "fields.pvd").string() + ": lists " + p.file.string() + ", which is missing");
+    }
+    s.cases.push_back(std::move(c));
+  }
+  return s;
+}
+
+}  // namespace reports
