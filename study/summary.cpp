@@ -59,14 +59,17 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
       }
       if (entry["status"] == "complete") {
         const json indices = read_json_file(folder / "indices.json");
-        json quantities = json::object(), clinical = json::object();
+        json quantities = json::object(), clinical = json::object(), sensitivity = json::object();
         for (const auto& [key, q] : indices.at("quantities").items()) {
           quantities[key] = q.at("value");
           clinical[key] = q.at("clinical");
+          if (!q.at("minus").is_null() || !q.at("plus").is_null())
+            sensitivity[key] = {{"minus", q.at("minus")}, {"plus", q.at("plus")}};
           v.quantities[key] = as_number(q.at("value"));
         }
         entry["quantities"] = quantities;
         entry["clinical"] = clinical;
+        entry["sensitivity"] = sensitivity;
         entry["severity"] = indices.at("severity");
         entry["quality"] = indices.at("quality");
         v.complete = true;
