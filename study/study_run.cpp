@@ -54,6 +54,10 @@ std::string format_duration(double seconds) {
 
 std::string progress_line(const std::string& name, const CaseProgress& p) {
   char text[256];
+  if (p.steps == 0) {  // no step reported yet (setting up, or a steady solve)
+    std::snprintf(text, sizeof(text), "%-22s setting up", name.c_str());
+    return text;
+  }
   const double eta = p.steps_per_second > 0 ? (p.steps - p.step) / p.steps_per_second : NAN;
   std::snprintf(text, sizeof(text), "%-22s t = %7.3f / %.3f s  step %6ld / %ld  %6.1f steps/s  ETA %s", name.c_str(),
                 p.time, p.t_end, p.step, p.steps, p.steps_per_second, format_duration(eta).c_str());
