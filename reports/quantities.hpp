@@ -1,7 +1,8 @@
 #pragma once
 // The per-case quantity keys of docs/results.md (indices.json "quantities", summary.json/csv), in
-// report order, with their units and a short label. The same list as study/quantities.hpp (the
-// reports read files only and do not include study code); units in the files take precedence.
+// report order, with their units and a short label. The one list: the study writes these keys
+// (study/quantities.hpp re-exports it); the reports include no study code. Units in the files
+// take precedence.
 #include <array>
 #include <string_view>
 
