@@ -3,8 +3,9 @@ project(aortic_valve_study VERSION 0.1.0 LANGUAGES CXX)
 
 # Clinical-index validation harness for aortic valve stenosis.
 # One folder = one component = one target; dependencies run one way:
-#   engine <- Eigen, SuiteSparse      indices <- nothing
-#   reports <- indices, OpenCV, json  study <- engine, indices, reports, json
+#   results <- nothing (the results contract: records, columns, CSV, atomic files, status)
+#   engine <- results, Eigen, SuiteSparse      indices <- nothing
+#   reports <- results, indices, OpenCV, json  study <- engine, indices, reports, json
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -27,6 +28,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SuiteSparseUMFPACK REQUIRED)
 
+add_subdirectory(results)
 add_subdirectory(engine)
 add_subdirectory(indices)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reports/CMakeLists.txt)

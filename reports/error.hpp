@@ -1,14 +1,11 @@
 #pragma once
 // The one exception of the reports: an input file is missing or malformed, or an output cannot be
-// written. The message names the file.
-#include <stdexcept>
-#include <string>
+// written. It is the results contract's error (results/error.hpp), the same type the CSV reader
+// and the atomic writer throw; the message names the file.
+#include "results/error.hpp"
 
 namespace reports {
 
-class ReportError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using ReportError = results::Error;
 
 }  // namespace reports

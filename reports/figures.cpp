@@ -9,10 +9,11 @@
 #include <tuple>
 
 #include "reports/error.hpp"
-#include "reports/fileio.hpp"
 #include "reports/plot.hpp"
-#include "reports/quantities.hpp"
 #include "reports/snapshot.hpp"
+#include "results/atomic_file.hpp"
+#include "results/quantities.hpp"
+#include "results/records.hpp"
 
 namespace reports {
 
@@ -30,15 +31,24 @@ std::string unit_text(std::string u) {  // plain-text units for images
 
 std::string fmt(double v, int digits = 3) { return format_number(v, digits); }
 
-const std::vector<double>* column_or_null(const CaseData& c, const std::string& name) {
+using results::AxisRecord;
+using results::ProfileRecord;
+using results::SectionRecord;
+using results::StepRecord;
+
+// A column of the case's series.csv, by StepRecord member; null when the file lacks it.
+template <class T>
+const std::vector<double>* column_or_null(const CaseData& c, T StepRecord::*member) {
+  const std::string_view name = results::column_of(member);
   if (!c.series || !c.series->has(name)) return nullptr;
   return &c.series->column(name);
 }
 
-// Rows of a long-format table whose `key` column equals `value` (within tol).
-std::vector<std::size_t> rows_where(const CsvTable& t, const std::string& key, double value, double tol) {
+// Rows of a long-format table whose column of `member` equals `value` (within tol).
+template <class Record, class T>
+std::vector<std::size_t> rows_where(const CsvTable& t, T Record::*member, double value, double tol) {
   std::vector<std::size_t> out;
-  const auto& col = t.column(key);
+  const auto& col = results::column(t, member);
   for (std::size_t i = 0; i < col.size(); ++i)
     if (std::abs(col[i] - value) <= tol) out.push_back(i);
   return out;
@@ -61,7 +71,7 @@ Image ImageSink::save(const cv::Mat& image, const std::string& name, std::string
   std::vector<unsigned char> png;
   if (!cv::imencode(".png", image, png, {cv::IMWRITE_PNG_COMPRESSION, 3}))
     throw ReportError("cannot encode " + name + ".png");
-  write_file_atomically(dir_ / "img" / (name + ".png"),
+  results::write_file_atomically(dir_ / "img" / (name + ".png"),
                         std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
   ++count_;
   written_.push_back(name + ".png");
@@ -113,7 +123,7 @@ double spearman(const std::vector<double>& a, const std::vector<double>& b) {
 
 double figure6_time(const CaseData& c) {
   if (!c.axis || c.axis->rows() == 0) return std::nan("");
-  const auto& t = c.axis->column("t");
+  const auto& t = results::column(*c.axis, &AxisRecord::t);
   for (double v : t)
     if (std::abs(v - 2.67) <= 1e-6) return v;
   return t.front();
@@ -121,16 +131,17 @@ double figure6_time(const CaseData& c) {
 
 std::vector<Image> figure5(const StudyData& study, const CaseStyles& styles, ImageSink& sink) {
   struct Panel {
-    std::string column, name, title, ylabel, caption;
+    double StepRecord::*column;
+    std::string name, title, ylabel, caption;
   };
   const std::vector<Panel> panels{
-      {"p_in", "fig5_p_in", "Inlet pressure p_in(t)", "p_in [dyn/cm²]",
+      {&StepRecord::p_in, "fig5_p_in", "Inlet pressure p_in(t)", "p_in [dyn/cm²]",
        "Paper Fig. 5 (top left): imposed inlet pressure (series.csv p_in)."},
-      {"tip_y", "fig5_tip_y", "Leaflet tip ordinate", "tip y [cm]",
+      {&StepRecord::tip_y, "fig5_tip_y", "Leaflet tip ordinate", "tip y [cm]",
        "Paper Fig. 5 (top right): tip ordinate 1 − L sin θ (series.csv tip_y); the plateaus are the opening stops."},
-      {"P_valve", "fig5_p_valve", "Structure power P_valve", "P_valve [erg/(s·cm)]",
+      {&StepRecord::P_valve, "fig5_p_valve", "Structure power P_valve", "P_valve [erg/(s·cm)]",
        "Paper Fig. 5 (bottom left): power given by the fluid to the leaflet (series.csv P_valve)."},
-      {"P_visc", "fig5_p_visc", "Viscous dissipation P_visc", "P_visc [erg/(s·cm)]",
+      {&StepRecord::P_visc, "fig5_p_visc", "Viscous dissipation P_visc", "P_visc [erg/(s·cm)]",
        "Paper Fig. 5 (bottom right): viscous dissipation over the whole domain (series.csv P_visc)."}};
   std::vector<Image> out;
   for (const auto& p : panels) {
@@ -139,12 +150,14 @@ std::vector<Image> figure5(const StudyData& study, const CaseStyles& styles, Ima
     spec.title = p.title;
     spec.xlabel = "t [s]";
     spec.ylabel = p.ylabel;
-    spec.y_zero = p.column != "tip_y";
+    spec.y_zero = p.column != &StepRecord::tip_y;
     for (const auto& c : study.cases) {
       if (!c.complete()) continue;
       const auto* y = column_or_null(c, p.column);
-      const auto* t = column_or_null(c, "t");
-      if (!y || !t) throw ReportError((c.dir / "series.csv").string() + ": no column '" + p.column + "' or 't'");
+      const auto* t = column_or_null(c, &StepRecord::t);
+      if (!y || !t)
+        throw ReportError((c.dir / "series.csv").string() + ": no column '" + std::string(results::column_of(p.column)) +
+                          "' or 't'");
       const std::size_t i = styles.index(c);
       spec.series.push_back({CaseStyles::label(c), *t, *y, palette(i), line_style(i), Marker::none, 3, {}});
     }
@@ -163,12 +176,12 @@ Image figure6(const std::vector<const CaseData*>& cases, const CaseStyles& style
     if (!c->axis || c->axis->rows() == 0) continue;
     const double t = figure6_time(*c);
     times.insert(t);
-    const auto rows = rows_where(*c->axis, "t", t, 1e-12 * std::max(1.0, std::abs(t)));
-    const auto x = pick(c->axis->column("x"), rows);
+    const auto rows = rows_where(*c->axis, &AxisRecord::t, t, 1e-12 * std::max(1.0, std::abs(t)));
+    const auto x = pick(results::column(*c->axis, &AxisRecord::x), rows);
     const cv::Scalar color = styles.color(*c);
     const std::string who = cases.size() > 1 ? c->name + ": " : "";
-    spec.series.push_back({who + "static p", x, pick(c->axis->column("p"), rows), color, LineStyle::solid, Marker::none, 3, {}});
-    spec.series.push_back({who + "total p + ρ/2|u|²", x, pick(c->axis->column("p_total"), rows), color, LineStyle::dashed,
+    spec.series.push_back({who + "static p", x, pick(results::column(*c->axis, &AxisRecord::p), rows), color, LineStyle::solid, Marker::none, 3, {}});
+    spec.series.push_back({who + "total p + ρ/2|u|²", x, pick(results::column(*c->axis, &AxisRecord::p_total), rows), color, LineStyle::dashed,
                            Marker::none, 3, {}});
     const double vc = section(*c, "vena_contracta_x");
     if (std::isfinite(vc)) spec.vlines.push_back({vc, who + "vena contracta", color, LineStyle::dotted});
@@ -200,7 +213,7 @@ std::vector<Image> index_vs_truth(const StudyData& study, const CaseStyles& styl
   for (const CaseData* c : cases) truth.push_back(c->value("el_true"));
   const Json* rankings = study.summary.contains("rankings") && study.summary["rankings"].is_array()
                              ? &study.summary["rankings"] : nullptr;
-  for (const auto& q : kQuantities) {
+  for (const auto& q : results::kQuantities) {
     const std::string key(q.key);
     if (key == "el_true") continue;
     std::vector<double> y;
@@ -372,10 +385,10 @@ std::vector<SnapshotImages> case_snapshots(const CaseData& c, ImageSink& sink) {
 
 std::vector<Image> case_series(const CaseData& c, ImageSink& sink) {
   std::vector<Image> out;
-  const auto* t = column_or_null(c, "t");
+  const auto* t = column_or_null(c, &StepRecord::t);
   if (!t) throw ReportError((c.dir / "series.csv").string() + ": no column 't'");
   auto plot = [&](const std::string& name, const std::string& title, const std::string& ylabel,
-                  const std::vector<std::pair<std::string, std::string>>& cols, const std::string& caption) {
+                  const std::vector<std::pair<double StepRecord::*, std::string>>& cols, const std::string& caption) {
     PlotSpec spec;
     spec.size = {900, 620};  // shown two per row
     spec.title = title;
@@ -392,24 +405,25 @@ std::vector<Image> case_series(const CaseData& c, ImageSink& sink) {
     if (spec.series.empty()) return;
     out.push_back(sink.save(line_plot(spec).image, c.name + "_" + name, title, caption));
   };
-  plot("theta", "Leaflet angle θ(t)", "θ [deg]", {{"theta", "θ"}},
+  plot("theta", "Leaflet angle θ(t)", "θ [deg]", {{&StepRecord::theta, "θ"}},
        "Leaflet angle (series.csv theta): 90° closed, the opening stop at θ_block.");
-  plot("flow", "Flow rates", "Q [cm²/s]", {{"Q_in", "Q_in (inlet)"}, {"Q_valve", "Q_valve (hinge section)"}, {"Q_out", "Q_out (outlet)"}},
+  plot("flow", "Flow rates", "Q [cm²/s]", {{&StepRecord::Q_in, "Q_in (inlet)"}, {&StepRecord::Q_valve, "Q_valve (hinge section)"}, {&StepRecord::Q_out, "Q_out (outlet)"}},
        "Flow rates of the half channel through the inlet, the hinge section and the outlet (series.csv).");
   plot("power", "Energy rates", "power [erg/(s·cm)]",
-       {{"P_in", "P_in"}, {"P_out", "P_out"}, {"P_visc", "P_visc"}, {"P_valve", "P_valve"}, {"D_pstab", "D_pstab"}, {"D_time", "D_time"}},
+       {{&StepRecord::P_in, "P_in"}, {&StepRecord::P_out, "P_out"}, {&StepRecord::P_visc, "P_visc"},
+        {&StepRecord::P_valve, "P_valve"}, {&StepRecord::D_pstab, "D_pstab"}, {&StepRecord::D_time, "D_time"}},
        "Energy rates of the fluid budget (series.csv): input, outflow, viscous dissipation, valve power, pressure "
        "stabilisation and time-discretisation dissipation.");
   // Section quantities along x at the peak-flow step (sections.csv): the true jet area and the
   // section-mean pressure, with the vena contracta and the V / A sections marked.
   if (c.sections && c.sections->rows() > 0) {
     const double tp = json_number(c.indices, "peak_flow_time", c.indices_file);
-    const auto& ts = c.sections->column("t");
+    const auto& ts = results::column(*c.sections, &SectionRecord::t);
     double best = ts.front();
     for (double v : ts)
       if (std::isfinite(tp) && std::abs(v - tp) < std::abs(best - tp)) best = v;
-    auto rows = rows_where(*c.sections, "t", best, 0);
-    const auto& xs = c.sections->column("x");
+    auto rows = rows_where(*c.sections, &SectionRecord::t, best, 0);
+    const auto& xs = results::column(*c.sections, &SectionRecord::x);
     std::sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) { return xs[a] < xs[b]; });
     std::vector<VLine> marks;
     const std::pair<const char*, const char*> named[] = {{"ventricle_x", "ventricle V"}, {"vena_contracta_x", "vena contracta"},
@@ -418,8 +432,10 @@ std::vector<Image> case_series(const CaseData& c, ImageSink& sink) {
       const double x = section(c, named[k].first);
       if (std::isfinite(x)) marks.push_back({x, named[k].second, palette(k + 1), k == 1 ? LineStyle::dotted : LineStyle::dashed});
     }
-    for (const auto& [col, title, ylabel] : {std::tuple<const char*, const char*, const char*>{"a_jet", "True jet area along x at peak flow", "A_jet [cm]"},
-                                             {"p_mean", "Section-mean pressure along x at peak flow", "p_mean [dyn/cm²]"}}) {
+    for (const auto& [member, title, ylabel] :
+         {std::tuple<double SectionRecord::*, const char*, const char*>{&SectionRecord::a_jet, "True jet area along x at peak flow", "A_jet [cm]"},
+          {&SectionRecord::p_mean, "Section-mean pressure along x at peak flow", "p_mean [dyn/cm²]"}}) {
+      const std::string col(results::column_of(member));
       if (!c.sections->has(col)) continue;
       PlotSpec spec;
       spec.size = {900, 620};
@@ -446,15 +462,16 @@ std::vector<Image> case_series(const CaseData& c, ImageSink& sink) {
     spec.title = "Velocity profiles at peak ejection flow";
     spec.xlabel = "u_x [cm/s]";
     spec.ylabel = "y [cm]";
-    const auto& x = c.profiles->column("x");
+    const auto& x = results::column(*c.profiles, &ProfileRecord::x);
     std::vector<double> xs;
     for (double v : x)
       if (std::find(xs.begin(), xs.end(), v) == xs.end()) xs.push_back(v);
     static const char* names[] = {"ventricle V", "vena contracta VC", "aorta A"};
     for (std::size_t k = 0; k < xs.size(); ++k) {
-      const auto rows = rows_where(*c.profiles, "x", xs[k], 0);
+      const auto rows = rows_where(*c.profiles, &ProfileRecord::x, xs[k], 0);
       spec.series.push_back({std::string(k < 3 ? names[k] : "section") + ", x = " + fmt(xs[k], 3) + " cm",
-                             pick(c.profiles->column("ux"), rows), pick(c.profiles->column("y"), rows), palette(k),
+                             pick(results::column(*c.profiles, &ProfileRecord::ux), rows),
+                             pick(results::column(*c.profiles, &ProfileRecord::y), rows), palette(k),
                              line_style(k), marker_kind(k), 3, {}});
     }
     out.push_back(sink.save(line_plot(spec).image, c.name + "_profiles", spec.title,

@@ -3,23 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
-namespace reports {
+#include "results/escape.hpp"
 
-std::string html_escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+namespace reports {
 
 std::string pretty_unit(std::string_view unit) {
   std::string u(unit);
@@ -30,7 +16,7 @@ std::string pretty_unit(std::string_view unit) {
       p += to.size();
     }
   }
-  return html_escape(u);
+  return results::xml_escape(u);
 }
 
 std::string html_number(double v, int digits) {
@@ -104,7 +90,7 @@ summary { cursor: pointer; }
   std::string out;
   out += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   out += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-  out += "<title>" + html_escape(title) + "</title>\n<style>" + css + "</style>\n</head>\n<body>\n<main>\n";
+  out += "<title>" + results::xml_escape(title) + "</title>\n<style>" + css + "</style>\n</head>\n<body>\n<main>\n";
   out += body;
   out += "\n</main>\n</body>\n</html>\n";
   return out;

@@ -1,13 +1,11 @@
 #pragma once
-// HTML building blocks: escaping of every string that comes from an input file, number and unit
-// formatting, the page skeleton with its inline (responsive) CSS. No JavaScript, no network.
+// HTML building blocks (escaping is results::xml_escape, for every string that comes from an input
+// file): number and unit formatting, the page skeleton with its inline (responsive) CSS. No JavaScript, no network.
 #include <string>
 #include <string_view>
 
 namespace reports {
 
-// Escapes & < > " ' (text and attribute values).
-std::string html_escape(std::string_view text);
 // "dyn/cm^2" -> "dyn/cm²", "cm^2/s" -> "cm²/s" (then escaped).
 std::string pretty_unit(std::string_view unit);
 // A table number: 4 significant digits, "−" minus, "n/a" for NaN (plain text, HTML-safe).

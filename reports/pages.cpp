@@ -5,13 +5,18 @@
 #include <set>
 
 #include "reports/html.hpp"
-#include "reports/quantities.hpp"
+#include "results/case_status.hpp"
+#include "results/escape.hpp"
+#include "results/quantities.hpp"
 
 namespace reports {
 
 namespace {
 
-std::string esc(const std::string& s) { return html_escape(s); }
+using results::CaseStatus;
+
+std::string esc(const std::string& s) { return results::xml_escape(s); }
+std::string status_name(const CaseData& c) { return std::string(results::name(c.status)); }
 
 std::string figure(const Image& im) {
   return "<figure><img src=\"" + esc(im.src) + "\" alt=\"" + esc(im.alt) + "\" loading=\"lazy\"><figcaption>" +
@@ -68,7 +73,7 @@ std::string severity_cell(const Json& sev, const std::string& which) {
 
 std::vector<std::string> quantity_keys(const StudyData& study) {
   std::vector<std::string> keys;
-  for (const auto& q : kQuantities) keys.emplace_back(q.key);
+  for (const auto& q : results::kQuantities) keys.emplace_back(q.key);
   for (const auto& c : study.cases) {  // keys the study writes beyond the documented list
     if (!c.complete() || !c.indices.contains("quantities") || !c.indices["quantities"].is_object()) continue;
     for (const auto& [k, v] : c.indices["quantities"].items())
@@ -167,9 +172,9 @@ std::string index_page(const StudyData& study, const StudyFigures& figures, cons
   for (const auto& c : study.cases) {
     const Json& q = quality_of(c);
     const std::size_t nw = q.contains("warnings") && q["warnings"].is_array() ? q["warnings"].size() : 0;
-    const std::string cls = c.status == "complete" ? "good" : (c.status == "failed" ? "bad" : "warn");
+    const std::string cls = c.status == CaseStatus::complete ? "good" : (c.status == CaseStatus::failed ? "bad" : "warn");
     b += "<tr><td>" + case_link(c) + "</td><td class=\"num\">" + html_number(c.grade) + "</td><td class=\"" + cls +
-         "\">" + esc(c.status) + (c.reason.empty() ? "" : "<br><small>" + esc(c.reason) + "</small>") + "</td>";
+         "\">" + esc(status_name(c)) + (c.reason.empty() ? "" : "<br><small>" + esc(c.reason) + "</small>") + "</td>";
     b += "<td class=\"num\">" + html_number(c.runtime_s) + "</td><td class=\"num\">" +
          html_number(num_of(c.status_json, "steps"), 8) + "</td>";
     b += nw ? "<td class=\"warn\">" + std::to_string(nw) + "</td>" : "<td>" + std::string(c.complete() ? "0" : "—") + "</td>";
@@ -191,7 +196,7 @@ std::string index_page(const StudyData& study, const StudyFigures& figures, cons
   for (const CaseData* c : cols)
     if (c->complete() && !first_complete) first_complete = c;
   for (const std::string& key : quantity_keys(study)) {
-    const QuantityInfo* info = find_quantity(key);
+    const results::QuantityInfo* info = results::find_quantity(key);
     const std::string g = info ? std::string(info->group) : "other";
     if (g != group) {
       group = g;
@@ -272,7 +277,7 @@ std::string index_page(const StudyData& study, const StudyFigures& figures, cons
   b += "<h2 id=\"snapshots\">Field snapshots at the Fig. 6 time</h2>\n";
   for (const auto& [name, im] : figures.snapshots) b += figure(im);
   b += "<h2>Case pages</h2>\n<ul>";
-  for (const auto& c : study.cases) b += "<li>" + case_link(c) + " — " + esc(c.status) + "</li>";
+  for (const auto& c : study.cases) b += "<li>" + case_link(c) + " — " + esc(status_name(c)) + "</li>";
   b += "</ul>\n";
   return html_page("Study report: " + study.name, b);
 }
@@ -282,12 +287,12 @@ std::string case_page(const StudyData& study, const CaseData& c, const CaseFigur
   std::string b;
   b += "<nav><a href=\"index.html\">← study " + esc(study.name) + "</a></nav>\n";
   b += "<h1>Case " + esc(c.name) + "</h1>\n";
-  b += "<p class=\"lead\">grade " + html_number(c.grade) + " · status <strong>" + esc(c.status) + "</strong> · runtime " +
+  b += "<p class=\"lead\">grade " + html_number(c.grade) + " · status <strong>" + esc(status_name(c)) + "</strong> · runtime " +
        html_number(c.runtime_s) + " s · steps " + html_number(num_of(c.status_json, "steps"), 8) + "</p>\n";
   if (!c.complete()) {
     const std::string reason = !c.reason.empty() ? c.reason : text_of(c.status_json, "reason");
-    b += std::string("<div class=\"") + (c.status == "failed" ? "bad" : "warn") + "\"><strong>This case is " +
-         esc(c.status) + ".</strong> " + (reason.empty() ? "No reason was recorded." : "Reason: " + esc(reason)) +
+    b += std::string("<div class=\"") + (c.status == CaseStatus::failed ? "bad" : "warn") + "\"><strong>This case is " +
+         esc(status_name(c)) + ".</strong> " + (reason.empty() ? "No reason was recorded." : "Reason: " + esc(reason)) +
          "<br>It has no indices; it is left out of the rankings and comparisons.</div>\n";
   }
   if (c.case_json.is_object() && c.case_json.contains("config"))
@@ -337,7 +342,7 @@ std::string case_page(const StudyData& study, const CaseData& c, const CaseFigur
        "<th>unit</th><th>clinical</th><th>clinical unit</th><th>sections −</th><th>sections +</th></tr>\n";
   for (const std::string& key : quantity_keys(study)) {
     const Json* q = ix.contains("quantities") && ix["quantities"].contains(key) ? &ix["quantities"][key] : nullptr;
-    const QuantityInfo* info = find_quantity(key);
+    const results::QuantityInfo* info = results::find_quantity(key);
     b += "<tr><td><code>" + esc(key) + "</code>" + (info ? "<br><small>" + esc(std::string(info->label)) + "</small>" : "") + "</td>";
     if (!q || !q->is_object()) {
       b += "<td class=\"muted\" colspan=\"6\">not in indices.json</td></tr>\n";

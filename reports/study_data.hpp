@@ -11,12 +11,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reports/csv.hpp"
+#include "results/case_status.hpp"
+#include "results/csv.hpp"
 #include "reports/vtk.hpp"
 
 namespace reports {
 
 using Json = nlohmann::json;
+using results::CsvTable;
 
 // Parses a JSON file; requires "schema_version": 1 when `versioned`.
 Json load_json(const std::filesystem::path& file, bool versioned = true);
@@ -28,12 +30,12 @@ std::string json_string(const Json& j, const std::string& key, const std::filesy
 struct CaseData {
   std::string name;
   double grade = 0;
-  std::string status;  // complete / failed / running
+  results::CaseStatus status = results::CaseStatus::missing;
   std::string reason;
   double runtime_s = 0;
   std::filesystem::path dir;  // absolute
   Json entry;                 // the summary.json entry
-  bool complete() const { return status == "complete"; }
+  bool complete() const { return status == results::CaseStatus::complete; }
   // Complete cases only:
   std::filesystem::path indices_file;
   Json indices;

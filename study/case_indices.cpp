@@ -7,18 +7,21 @@
 #include <optional>
 
 #include "engine/common/errors.hpp"
-#include "engine/mesh/structured_mesher.hpp"
 #include "indices/ejection.hpp"
 #include "indices/energy_loss.hpp"
 #include "indices/orifice_area.hpp"
 #include "indices/pressure_gradient.hpp"
 #include "indices/severity.hpp"
 #include "indices/units.hpp"
-#include "study/case_setup.hpp"
-#include "study/quantities.hpp"
+#include "results/quantities.hpp"
+#include "results/records.hpp"
+#include "study/config_rules.hpp"
 #include "study/section_recorder.hpp"
+#include "study/to_engine.hpp"
 
 namespace study {
+
+using results::CsvTable;
 
 namespace {
 
@@ -32,16 +35,17 @@ struct SectionWaves {
 
 std::vector<SectionWaves> split_sections(const SectionPlan& plan, const CsvTable& table) {
   std::vector<SectionWaves> waves(plan.x.size());
-  const auto& t = table.column("t");
-  const auto& x = table.column("x");
-  const auto& q = table.column("Q");
-  const auto& p = table.column("p_mean");
-  const auto& u = table.column("u_max");
-  const auto& a = table.column("a_jet");
-  const auto& f = table.column("energy_flux");
+  using results::SectionRecord;
+  const auto& t = results::column(table, &SectionRecord::t);
+  const auto& x = results::column(table, &SectionRecord::x);
+  const auto& q = results::column(table, &SectionRecord::Q);
+  const auto& p = results::column(table, &SectionRecord::p_mean);
+  const auto& u = results::column(table, &SectionRecord::u_max);
+  const auto& a = results::column(table, &SectionRecord::a_jet);
+  const auto& f = results::column(table, &SectionRecord::energy_flux);
   for (std::size_t r = 0; r < table.rows(); ++r) {
     const int s = find_section(plan, x[r]);
-    if (s < 0) throw engine::Error(table.file.string() + ": section x = " + engine::to_text(x[r]) + " is not in the plan");
+    if (s < 0) throw std::runtime_error(table.file.string() + ": section x = " + engine::to_text(x[r]) + " is not in the plan");
     SectionWaves& w = waves[s];
     for (auto [wave, value] : {std::pair{&w.flow_rate, q[r]}, {&w.mean_pressure, p[r]}, {&w.peak_velocity, u[r]},
                                {&w.jet_area, a[r]}, {&w.energy_flux, f[r]}}) {
@@ -51,7 +55,7 @@ std::vector<SectionWaves> split_sections(const SectionPlan& plan, const CsvTable
   }
   for (std::size_t s = 0; s < waves.size(); ++s)
     if (waves[s].flow_rate.t.size() < 2)
-      throw engine::Error(table.file.string() + ": fewer than two samples at x = " + engine::to_text(plan.x[s]));
+      throw std::runtime_error(table.file.string() + ": fewer than two samples at x = " + engine::to_text(plan.x[s]));
   return waves;
 }
 
@@ -61,10 +65,11 @@ Waveform squared(const Waveform& w) {
   return s;
 }
 
-// The series rows of [begin, end] as waveforms by column.
-Waveform series_wave(const CsvTable& series, const std::string& column, double begin, double end) {
-  const auto& t = series.column("t");
-  const auto& v = series.column(column);
+// The series rows of [begin, end] as the waveform of one StepRecord member.
+template <class T>
+Waveform series_wave(const CsvTable& series, T results::StepRecord::*member, double begin, double end) {
+  const auto& t = results::column(series, &results::StepRecord::t);
+  const auto& v = results::column(series, member);
   Waveform w;
   for (std::size_t r = 0; r < series.rows(); ++r) {
     if (t[r] < begin - 1e-9 || t[r] > end + 1e-9) continue;
@@ -102,7 +107,7 @@ struct Choice {
   int ventricle, aorta, vena_contracta, doppler;
 };
 
-// Every quantity of study/quantities.hpp that depends on the sections, for one choice of them.
+// Every quantity of results/quantities.hpp that depends on the sections, for one choice of them.
 std::map<std::string, double> section_quantities(const CaseConfig& config, const SectionPlan& plan,
                                                  const std::vector<SectionWaves>& w, const Choice& c,
                                                  const indices::Ejection& ejection, const Waveform& valve_flow,
@@ -177,8 +182,7 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 
 double section_width(const CaseConfig& config, double x) {
   const GeometryConfig& g = config.geometry;
-  const double wall = g.sinus ? g.height * engine::sinus_wall(g.sinus_start, g.sinus_length, g.sinus_amplitude)(x) : g.height;
-  return 2.0 * wall;
+  return 2.0 * detail::wall_height(g, x);
 }
 
 nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan, const CsvTable& sections,
@@ -193,13 +197,13 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
   const std::vector<SectionWaves> w = split_sections(plan, sections);
   const Waveform& valve_flow = w[plan.valve].flow_rate;
   const indices::Ejection ejection = indices::find_ejection(valve_flow);
-  if (ejection.empty()) throw engine::Error("no forward flow through the valve section in the last cycle: no ejection, no index");
+  if (ejection.empty()) throw std::runtime_error("no forward flow through the valve section in the last cycle: no ejection, no index");
   // The step of peak valve flow fixes the vena contracta (then held like a Doppler beam).
   const auto peak = std::max_element(valve_flow.values.begin(), valve_flow.values.end()) - valve_flow.values.begin();
   std::vector<double> jet_at_peak(plan.x.size());
   for (std::size_t s = 0; s < plan.x.size(); ++s) jet_at_peak[s] = w[s].jet_area.values[peak];
   const int vc = vena_contracta(plan, jet_at_peak, config.sections.aorta_x);
-  if (vc < 0) throw engine::Error("no forward jet downstream of the leaflet at peak flow: no vena contracta");
+  if (vc < 0) throw std::runtime_error("no forward jet downstream of the leaflet at peak flow: no vena contracta");
 
   const Choice base{plan.ventricle, plan.aorta, vc, plan.doppler >= 0 ? plan.doppler : vc};
   const auto values = section_quantities(config, plan, w, base, ejection, valve_flow, warnings);
@@ -213,15 +217,16 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
   const auto minus = shifted(-1.0), plus = shifted(+1.0);
 
   // Whole-domain truth and the cycle's energy balance from the series.
-  const auto cycle = [&](const std::string& column) { return series_wave(series, column, cycle_begin, t_end); };
-  const auto integral = [&](const std::string& column) { return trapezoid(cycle(column)); };
-  const auto change = [&](const std::string& column) {
-    const Waveform c = cycle(column);
+  using S = results::StepRecord;
+  const auto cycle = [&](auto member) { return series_wave(series, member, cycle_begin, t_end); };
+  const auto integral = [&](auto member) { return trapezoid(cycle(member)); };
+  const auto change = [&](auto member) {
+    const Waveform c = cycle(member);
     return c.values.back() - c.values.front();
   };
   std::map<std::string, double> all = values;
-  all["dissipation_cycle"] = steady ? series.column("P_visc").front() : integral("P_visc");
-  const Waveform q_cycle = cycle("Q_valve");
+  all["dissipation_cycle"] = steady ? results::column(series, &S::P_visc).front() : integral(&S::P_visc);
+  const Waveform q_cycle = cycle(&S::Q_valve);
   double forward = 0, total = 0;
   {
     Waveform q_full = q_cycle;
@@ -236,7 +241,7 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
   all["ejection_flow_mean"] = indices::ejection_mean(valve_flow, ejection);
 
   json quantities = json::object();
-  for (const QuantityInfo& info : kQuantities) {
+  for (const results::QuantityInfo& info : results::kQuantities) {
     const std::string key(info.key);
     const double v = all.count(key) ? all.at(key) : nan;
     double clinical = nan;
@@ -278,20 +283,20 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
   }
 
   // Energy over the last cycle [erg/cm] (every term of SPEC §3).
-  json energy{{"inlet", integral("P_in")},          {"outlet", integral("P_out")},
-              {"viscous", integral("P_visc")},      {"valve", integral("P_valve")},
-              {"time", integral("D_time")},         {"pstab", integral("D_pstab")},
-              {"supg", integral("D_supg")},         {"backflow", integral("D_backflow")},
-              {"structure", integral("D_struct")},  {"clamp", integral("P_clamp")},
-              {"kinetic_change", change("E_k")},    {"structure_change", change("E_s")},
-              {"residual", integral("P_num")}};
+  json energy{{"inlet", integral(&S::P_in)},          {"outlet", integral(&S::P_out)},
+              {"viscous", integral(&S::P_visc)},      {"valve", integral(&S::P_valve)},
+              {"time", integral(&S::D_time)},         {"pstab", integral(&S::D_pstab)},
+              {"supg", integral(&S::D_supg)},         {"backflow", integral(&S::D_backflow)},
+              {"structure", integral(&S::D_struct)},  {"clamp", integral(&S::P_clamp)},
+              {"kinetic_change", change(&S::E_k)},    {"structure_change", change(&S::E_s)},
+              {"residual", integral(&S::P_num)}};
   // (A steady case's series holds the state twice, at t = 0 and 1: the integrals are its rates.)
 
   // Quality flags.
   json quality;
   {
-    const Waveform p_in = cycle("p_in"), q_in = cycle("Q_in"), pstab = cycle("D_pstab"), p_num = cycle("P_num"),
-                   visc = cycle("P_visc"), iterations = cycle("coupling_iterations"), condition = cycle("multiplier_condition");
+    const Waveform p_in = cycle(&S::p_in), q_in = cycle(&S::Q_in), pstab = cycle(&S::D_pstab), p_num = cycle(&S::P_num),
+                   visc = cycle(&S::P_visc), iterations = cycle(&S::coupling_iterations), condition = cycle(&S::multiplier_condition);
     double inlet_power_max = 0;
     for (std::size_t k = 0; k < p_in.t.size(); ++k) inlet_power_max = std::max(inlet_power_max, p_in.values[k] * q_in.values[k]);
     double leakage = 0, residual = 0, iterations_sum = 0;
@@ -309,8 +314,8 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
     quality["multiplier_condition_max"] = number(max_of(condition));
     // Periodicity: the last cycle against the one before (dissipation and forward volume).
     if (!steady && cycle_begin - period > -1e-9) {
-      const Waveform previous = series_wave(series, "P_visc", cycle_begin - period, cycle_begin);
-      const double last = integral("P_visc"), before = trapezoid(previous);
+      const Waveform previous = series_wave(series, &S::P_visc, cycle_begin - period, cycle_begin);
+      const double last = integral(&S::P_visc), before = trapezoid(previous);
       quality["periodicity"] = number(std::abs(last - before) / std::abs(last));
     } else {
       quality["periodicity"] = nullptr;

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "study/case_config.hpp"
-#include "study/csv_table.hpp"
+#include "results/csv.hpp"
 #include "study/section_plan.hpp"
 
 namespace study {
@@ -16,9 +16,9 @@ namespace study {
 // The full-channel width of the section at x [cm] (twice the wall height of the geometry).
 double section_width(const CaseConfig& config, double x);
 
-// indices.json without the "case"/"grade" keys (the caller adds them). Throws engine::Error when
+// indices.json without the "case"/"grade" keys (the caller adds them). Throws std::runtime_error when
 // the cycle has no forward flow through the valve (no ejection: the indices are undefined).
-nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan, const CsvTable& sections,
-                               const CsvTable& series);
+nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan, const results::CsvTable& sections,
+                               const results::CsvTable& series);
 
 }  // namespace study

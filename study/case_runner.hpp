@@ -12,15 +12,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "study/case_config.hpp"
+#include "study/protocol.hpp"
 
 namespace study {
 
+// One case of a protocol and the folder it runs in.
 struct CaseJob {
-  std::string name;
-  std::optional<double> grade;
-  CaseConfig config;
-  nlohmann::json resolved;  // the configuration as JSON (case.json "config")
+  const CaseSpec& spec;
   std::filesystem::path folder;
 };
 

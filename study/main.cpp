@@ -1,7 +1,8 @@
 // `study`: the command-line driver. `study PROTOCOL.json` runs every case of a protocol
 // (docs/protocols.md) concurrently and writes the results (docs/results.md), the summary with
 // the ranking guard, and the HTML report; `study report DIR` rebuilds summary and report of an
-// existing study folder without running anything.
+// existing study folder without running anything; `study schema` prints the protocol's JSON Schema
+// (for editors), `study schema --markdown` the key tables of docs/protocols.md.
 // Exit codes: 0 success, 1 a case failed, 2 invalid input or usage (nothing was run), 3 a broken ranking,
 // 130 interrupted (finished cases are kept, the others resume on a rerun).
 #include <CLI/CLI.hpp>
@@ -15,6 +16,7 @@
 #include "engine/common/errors.hpp"
 #include "study/case_runner.hpp"
 #include "study/protocol.hpp"
+#include "study/schema.hpp"
 #include "study/study_run.hpp"
 
 // OpenBLAS's thread count, when OpenBLAS provides the BLAS (weak: absent with another BLAS).
@@ -46,6 +48,9 @@ int main(int argc, char** argv) {
   report->add_option("folder", report_dir, "study folder (holds protocol.json and summary.json)")
       ->required()
       ->check(CLI::ExistingDirectory);
+  CLI::App* schema = app.add_subcommand("schema", "print the protocol's JSON Schema (draft 2020-12), for editors");
+  bool markdown = false;
+  schema->add_flag("--markdown", markdown, "print the key tables of docs/protocols.md instead");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -55,6 +60,11 @@ int main(int argc, char** argv) {
 
   try {
     if (report->parsed()) return study::rebuild_report(report_dir, quiet);
+    if (schema->parsed()) {
+      const std::string text = markdown ? study::markdown_key_tables() : study::protocol_json_schema().dump(2) + "\n";
+      std::fwrite(text.data(), 1, text.size(), stdout);
+      return 0;
+    }
     if (protocol_file.empty()) {
       std::fprintf(stderr, "study: a protocol file is required (study --help)\n");
       return 2;

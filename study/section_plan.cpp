@@ -34,7 +34,6 @@ SectionPlan plan_sections(const CaseConfig& config) {
   const ValveConfig& v = config.valve;
   SectionPlan plan;
   plan.shift = 0.25 * v.length;
-  plan.samples = s.samples > 0 ? s.samples : static_cast<int>(std::lround(4.0 * config.geometry.height / config.mesh.h)) + 1;
   const bool has_valve = v.mode != ValveMode::none;
   plan.open_tip_x = has_valve ? v.hinge_x + v.length * std::cos(most_open_deg(v) * std::numbers::pi / 180.0) : v.hinge_x;
   // Clipped to the open domain: a section on the inlet or outlet boundary is still inside the

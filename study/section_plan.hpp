@@ -17,7 +17,6 @@ struct SectionPlan {
   int doppler = -1;         // the protocol's Doppler sample volume; -1: at the vena contracta
   std::vector<int> candidates;  // vena-contracta candidates downstream of the open tip
   double shift = 0.0;       // the quarter leaflet length [cm]
-  int samples = 0;          // points per section profile (half channel)
   double open_tip_x = 0.0;  // abscissa of the tip at the most open angle [cm]
 };
 

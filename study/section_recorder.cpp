@@ -4,20 +4,14 @@
 #include <cmath>
 #include <limits>
 
-#include "engine/common/errors.hpp"
+#include <stdexcept>
+
 #include "indices/samples.hpp"
 #include "indices/section_quantities.hpp"
 
 namespace study {
 
 namespace {
-
-std::unique_ptr<engine::CsvWriter> open_csv(const std::filesystem::path& file, std::vector<engine::CsvColumn> columns,
-                                            long resume_step) {
-  return std::make_unique<engine::CsvWriter>(file, std::move(columns),
-                                             resume_step > 0 ? engine::CsvMode::resume_sparse : engine::CsvMode::create,
-                                             static_cast<double>(resume_step));
-}
 
 indices::SectionProfile full_profile(const engine::SectionSample& s) {
   indices::SectionProfile half{s.y, s.ux, s.p, indices::ChannelExtent::half};
@@ -35,77 +29,91 @@ int vena_contracta(const SectionPlan& plan, std::span<const double> jet_areas, d
   return best;
 }
 
-SectionRecorder::SectionRecorder(const std::filesystem::path& folder, const engine::Mesh& mesh,
-                                 const CaseConfig& config, SectionPlan plan, long first_step,
-                                 std::vector<long> axis_steps, long resume_step)
-    : folder_(folder), mesh_(mesh), config_(config), plan_(std::move(plan)), first_step_(first_step),
-      axis_steps_(std::move(axis_steps)), probe_(mesh) {
-  const std::string power = "erg/(s cm)";
-  sections_ = open_csv(folder_ / "sections.csv",
-                       {{"step", "1"}, {"t", "s"}, {"x", "cm"}, {"Q", "cm^2/s"}, {"p_mean", "dyn/cm^2"},
-                        {"u_max", "cm/s"}, {"a_jet", "cm"}, {"energy_flux", power}},
-                       resume_step);
-  axis_ = open_csv(folder_ / "axis.csv",
-                   {{"step", "1"}, {"t", "s"}, {"x", "cm"}, {"ux", "cm/s"}, {"p", "dyn/cm^2"}, {"p_total", "dyn/cm^2"}},
-                   resume_step);
-  current_profiles_.resize(plan_.x.size());
+SectionRecorder::SectionRecorder(std::filesystem::path folder, const CaseConfig& config, SectionPlan plan,
+                                 long first_step, std::vector<double> axis_times)
+    : folder_(std::move(folder)), config_(config), plan_(std::move(plan)), first_step_(first_step),
+      axis_times_(std::move(axis_times)) {}
+
+void SectionRecorder::on_start(const engine::RunStart& start) {
+  probe_ = std::make_unique<engine::FieldProbe>(start.mesh);
+  axis_steps_ = engine::snapshot_steps(start.grid, axis_times_);
+  // 4 samples per cell across the widest section, and the axis every half of its finest cell.
+  double height = 0, cell = INFINITY;
+  for (const double x : plan_.x) {
+    const engine::SectionExtent e = probe_->section_extent(x);
+    height = std::max(height, e.upper - e.lower);
+    cell = std::min(cell, e.smallest_cell);
+  }
+  samples_ = config_.sections.samples > 0 ? config_.sections.samples : static_cast<int>(std::lround(4.0 * height / cell)) + 1;
+  axis_spacing_ = 0.5 * start.mesh.smallest_edge(start.mesh.tag("axis"));
+  const auto open = [&](const char* name, std::vector<results::CsvColumn> columns) {
+    return std::make_unique<results::CsvWriter>(
+        folder_ / name, std::move(columns), start.resumed ? results::CsvMode::resume_sparse : results::CsvMode::create,
+        static_cast<double>(start.first_step - 1));
+  };
+  sections_ = open("sections.csv", results::columns_of<results::SectionRecord>());
+  axis_ = open("axis.csv", results::columns_of<results::AxisRecord>());
 }
 
-SectionMeasure SectionRecorder::measure(const Eigen::VectorXd& state, int section, bool keep_profile) {
+SectionRecorder::Measure SectionRecorder::measure(const Eigen::VectorXd& state, int section, long n, double t) const {
   const double x = plan_.x[section];
-  const engine::SectionIntegrals integrals = probe_.integrate_section(state, x);
-  engine::SectionSample sample = probe_.sample_section(state, x, plan_.samples);
-  const indices::SectionQuantities q = indices::section_quantities(full_profile(sample));
-  SectionMeasure m;
-  m.flow_rate = indices::full_channel_flow_rate(integrals.flow_rate);  // exact, not from samples
-  m.mean_pressure = integrals.mean_pressure;
-  m.peak_velocity = q.peak_velocity;
-  m.jet_area = q.jet_area;
+  const engine::SectionIntegrals integrals = probe_->integrate_section(state, x);
+  Measure m;
+  m.profile = probe_->sample_section(state, x, samples_);
+  const indices::SectionQuantities q = indices::section_quantities(full_profile(m.profile));
+  results::SectionRecord& r = m.record;
+  r.step = n;
+  r.t = t;
+  r.x = x;
+  r.Q = indices::full_channel_flow_rate(integrals.flow_rate);  // exact, not from samples
+  r.p_mean = integrals.mean_pressure;
+  r.u_max = q.peak_velocity;
+  r.a_jet = q.jet_area;
   // Stokes flow (convection off) carries no kinetic energy flux in its energy balance.
   const double kinetic = config_.fluid.convection ? config_.fluid.rho * integrals.kinetic_energy_flux : 0.0;
-  m.energy_flux = 2.0 * (integrals.pressure_work + kinetic - config_.fluid.eta * integrals.strain_work);
-  if (keep_profile) current_profiles_[section] = std::move(sample);
+  r.energy_flux = 2.0 * (integrals.pressure_work + kinetic - config_.fluid.eta * integrals.strain_work);
   return m;
 }
 
-void SectionRecorder::record(const engine::FluidSolver& fluid, long n, std::optional<double> time) {
-  const double t = time.value_or(fluid.time());
-  const Eigen::VectorXd& state = fluid.state();
-  if (std::binary_search(axis_steps_.begin(), axis_steps_.end(), n)) {
-    const double spacing = 0.5 * config_.mesh.h;
-    const int count = static_cast<int>(std::floor(config_.geometry.length / spacing + 1e-9)) + 1;
-    std::vector<engine::Point> points;
-    for (int k = 0; k < count; ++k) points.emplace_back(std::min(k * spacing, config_.geometry.length), 0.0);
-    const engine::ProbeSamples s = probe_.sample_points(state, points);
-    for (int k = 0; k < count; ++k) {
-      const double speed2 = s.ux[k] * s.ux[k] + s.uy[k] * s.uy[k];
-      const double row[] = {static_cast<double>(n), t, points[k].x(), s.ux[k], s.p[k],
-                            s.p[k] + 0.5 * config_.fluid.rho * speed2};
-      axis_->append(row);
-    }
+void SectionRecorder::record_axis(const Eigen::VectorXd& state, long n, double t) {
+  const double length = config_.geometry.length;
+  const int count = static_cast<int>(std::floor(length / axis_spacing_ + 1e-9)) + 1;
+  std::vector<engine::Point> points;
+  for (int k = 0; k < count; ++k) points.emplace_back(std::min(k * axis_spacing_, length), 0.0);
+  const engine::ProbeSamples s = probe_->sample_points(state, points);
+  for (int k = 0; k < count; ++k) {
+    const double speed2 = s.ux[k] * s.ux[k] + s.uy[k] * s.uy[k];
+    const results::AxisRecord r{n, t, points[k].x(), s.ux[k], s.p[k], s.p[k] + 0.5 * config_.fluid.rho * speed2};
+    axis_->append(results::row_of(r));
   }
+}
+
+void SectionRecorder::on_step(const engine::StepView& step) {
+  const long n = step.record.step;
+  const double t = step.record.t;
+  const Eigen::VectorXd& state = step.fluid.state();
+  if (std::binary_search(axis_steps_.begin(), axis_steps_.end(), n)) record_axis(state, n, t);
   if (n < first_step_) return;
   std::vector<double> jet_areas(plan_.x.size());
+  std::vector<engine::SectionSample> profiles(plan_.x.size());
   double valve_flow = 0;
   for (int i = 0; i < static_cast<int>(plan_.x.size()); ++i) {
-    const SectionMeasure m = measure(state, i, true);
-    jet_areas[i] = m.jet_area;
-    if (i == plan_.valve) valve_flow = m.flow_rate;
-    const double row[] = {static_cast<double>(n), t, plan_.x[i], m.flow_rate, m.mean_pressure,
-                          m.peak_velocity, m.jet_area, m.energy_flux};
-    sections_->append(row);
+    Measure m = measure(state, i, n, t);
+    jet_areas[i] = m.record.a_jet;
+    if (i == plan_.valve) valve_flow = m.record.Q;
+    sections_->append(results::row_of(m.record));
+    profiles[i] = std::move(m.profile);
   }
   if (valve_flow > peak_flow_) {
     peak_flow_ = valve_flow;
     peak_time_ = t;
     peak_jet_areas_ = std::move(jet_areas);
-    peak_profiles_ = current_profiles_;
+    peak_profiles_ = std::move(profiles);
   }
 }
 
 void SectionRecorder::write_profiles() const {
-  engine::CsvWriter csv(folder_ / "profiles.csv", {{"x", "cm"}, {"t", "s"}, {"y", "cm"}, {"ux", "cm/s"},
-                                                   {"uy", "cm/s"}, {"p", "dyn/cm^2"}});
+  results::CsvWriter csv(folder_ / "profiles.csv", results::columns_of<results::ProfileRecord>());
   if (!peak_profiles_.empty()) {
     const int vc = vena_contracta(plan_, peak_jet_areas_, config_.sections.aorta_x);
     for (int section : {plan_.ventricle, vc, plan_.aorta}) {
@@ -114,26 +122,24 @@ void SectionRecorder::write_profiles() const {
       // Full channel: the mirror image (y < 0) first, then the sampled half.
       const int n = static_cast<int>(s.y.size());
       for (int k = n - 1; k >= 1; --k) {
-        const double row[] = {s.x, peak_time_, -s.y[k], s.ux[k], -s.uy[k], s.p[k]};
-        csv.append(row);
+        csv.append(results::row_of(results::ProfileRecord{s.x, peak_time_, -s.y[k], s.ux[k], -s.uy[k], s.p[k]}));
       }
       for (int k = 0; k < n; ++k) {
-        const double row[] = {s.x, peak_time_, s.y[k], s.ux[k], s.uy[k], s.p[k]};
-        csv.append(row);
+        csv.append(results::row_of(results::ProfileRecord{s.x, peak_time_, s.y[k], s.ux[k], s.uy[k], s.p[k]}));
       }
     }
   }
   csv.commit();
 }
 
-void SectionRecorder::finish(bool completed) {
-  if (!completed) return;
+void SectionRecorder::on_end(engine::RunEnd end) {
+  if (end != engine::RunEnd::completed) return;
   sections_->commit();
   axis_->commit();
   write_profiles();
 }
 
-std::vector<double> SectionRecorder::save() const {
+std::vector<double> SectionRecorder::saved_state() const {
   std::vector<double> out{peak_flow_, peak_time_, static_cast<double>(peak_profiles_.size())};
   if (peak_profiles_.empty()) return out;
   out.insert(out.end(), peak_jet_areas_.begin(), peak_jet_areas_.end());
@@ -147,8 +153,8 @@ std::vector<double> SectionRecorder::save() const {
   return out;
 }
 
-void SectionRecorder::restore(std::span<const double> saved) {
-  const auto fail = [] { throw engine::Error("section recorder: malformed checkpoint data"); };
+void SectionRecorder::restore_state(std::span<const double> saved) {
+  const auto fail = [] { throw std::runtime_error("section recorder: malformed checkpoint data"); };
   if (saved.size() < 3) fail();
   peak_flow_ = saved[0];
   peak_time_ = saved[1];

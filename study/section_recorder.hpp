@@ -1,67 +1,64 @@
 #pragma once
-// Samples the sections of the SectionPlan after each step of the last cycle (sections.csv: Q,
-// section-mean p, peak u_x, true jet area, mechanical energy flux, all of the full channel), the
-// axis at the snapshot steps (axis.csv, the paper's Fig. 6), and keeps the profiles of the step
-// of peak valve flow, written as profiles.csv (V, VC, A) at the end. docs/results.md gives the
-// columns. The engine's probe gives the arrays; `indices` turns them into section quantities.
+// An observer of the run that samples the sections of the SectionPlan after each step of the
+// last cycle (sections.csv: Q, section-mean p, peak u_x, true jet area, mechanical energy flux,
+// all of the full channel), the axis at the snapshot steps (axis.csv, the paper's Fig. 6), and
+// keeps the profiles of the step of peak valve flow, written as profiles.csv (V, VC, A) at the
+// end. The records and columns are results/records.hpp's. The engine's probe gives the arrays;
+// `indices` turns them into section quantities. Sample counts follow the mesh's cell sizes.
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <span>
 #include <vector>
 
-#include "engine/fluid/fluid_solver.hpp"
-#include "engine/io/csv_writer.hpp"
 #include "engine/probes/line_probe.hpp"
+#include "engine/run/observer.hpp"
+#include "results/csv.hpp"
 #include "study/case_config.hpp"
 #include "study/section_plan.hpp"
 
 namespace study {
 
-// The quantities of one section at one time (full channel).
-struct SectionMeasure {
-  double flow_rate = 0;    // [cm^2/s]
-  double mean_pressure = 0;  // [dyn/cm^2]
-  double peak_velocity = 0;  // max u_x [cm/s]
-  double jet_area = 0;     // [cm]
-  double energy_flux = 0;  // [erg/(s cm)]
-};
-
 // The vena contracta among the plan's candidates up to the aorta: argmin of the jet area
 // (candidates without forward flow are skipped); -1 when none has forward flow.
 int vena_contracta(const SectionPlan& plan, std::span<const double> jet_areas, double aorta_x);
 
-class SectionRecorder {
+class SectionRecorder final : public engine::Observer {
  public:
-  // Records the steps n >= first_step (and axis.csv at axis_steps). resume_step > 0: continue the
-  // .partial files of a run interrupted after that step (rows of later steps are dropped).
-  SectionRecorder(const std::filesystem::path& folder, const engine::Mesh& mesh, const CaseConfig& config,
-                  SectionPlan plan, long first_step, std::vector<long> axis_steps, long resume_step = 0);
-  // After step n; `time` overrides the fluid's time (a steady state recorded as t = 0 and 1).
-  void record(const engine::FluidSolver& fluid, long n, std::optional<double> time = {});
-  // completed: writes profiles.csv and commits the CSV files.
-  void finish(bool completed);
-
-  // The running peak (what a restart needs besides the files): flat doubles for a checkpoint.
-  std::vector<double> save() const;
-  void restore(std::span<const double> saved);
+  // Records the steps n >= first_step, and axis.csv at the steps nearest to axis_times.
+  SectionRecorder(std::filesystem::path folder, const CaseConfig& config, SectionPlan plan, long first_step,
+                  std::vector<double> axis_times);
+  void on_start(const engine::RunStart& start) override;
+  void on_step(const engine::StepView& step) override;
+  // Completed: writes profiles.csv and commits the CSV files.
+  void on_end(engine::RunEnd end) override;
+  // The running peak (what a restart needs besides the files).
+  std::vector<double> saved_state() const override;
+  void restore_state(std::span<const double> saved) override;
 
  private:
-  SectionMeasure measure(const Eigen::VectorXd& state, int section, bool keep_profile);
+  struct Measure {
+    results::SectionRecord record;
+    engine::SectionSample profile;
+  };
+  Measure measure(const Eigen::VectorXd& state, int section, long n, double t) const;
+  void record_axis(const Eigen::VectorXd& state, long n, double t);
   void write_profiles() const;
 
   std::filesystem::path folder_;
-  const engine::Mesh& mesh_;
   CaseConfig config_;
   SectionPlan plan_;
   long first_step_;
+  std::vector<double> axis_times_;
   std::vector<long> axis_steps_;
-  engine::FieldProbe probe_;
-  std::unique_ptr<engine::CsvWriter> sections_, axis_;
+  std::unique_ptr<engine::FieldProbe> probe_;
+  int samples_ = 0;           // points per section profile (half channel)
+  double axis_spacing_ = 0;   // [cm]
+  std::unique_ptr<results::CsvWriter> sections_, axis_;
   // The step of peak valve flow so far: its time, flow, jet areas and profiles (half channel).
   double peak_flow_ = -1e300, peak_time_ = 0;
   std::vector<double> peak_jet_areas_;
-  std::vector<engine::SectionSample> peak_profiles_, current_profiles_;
+  std::vector<engine::SectionSample> peak_profiles_;
 };
 
 }  // namespace study

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "engine/common/errors.hpp"
+#include "results/case_status.hpp"
 #include "study/case_runner.hpp"
 #include "study/json_io.hpp"
 #include "study/summary.hpp"
@@ -83,8 +84,8 @@ std::string progress_line(const std::string& name, const CaseProgress& p) {
 void mark_dead(const CaseJob& job, const std::string& reason) {
   try {
     json status = read_json_file(job.folder / "status.json");
-    if (status.value("status", "") != "running") return;
-    status["status"] = "failed";
+    if (results::parse_case_status(status.value("status", "")) != results::CaseStatus::running) return;
+    status["status"] = name(results::CaseStatus::failed);
     status["reason"] = reason;
     write_json_atomically(job.folder / "status.json", status);
   } catch (const std::exception&) {
@@ -127,7 +128,7 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
   fs::create_directories(options.output);
   write_json_atomically(options.output / "protocol.json", protocol.source);
   std::vector<CaseJob> jobs;
-  for (const CaseSpec& c : protocol.cases) jobs.push_back({c.name, c.grade, c.config, c.resolved, options.output / c.name});
+  for (const CaseSpec& c : protocol.cases) jobs.push_back({c, options.output / c.name});
 
   const bool terminal = isatty(STDOUT_FILENO) && !options.quiet;
   const auto say = [&](const std::string& line) {
@@ -141,7 +142,7 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
 
   std::deque<std::size_t> queue;
   for (std::size_t j = 0; j < jobs.size(); ++j) {
-    if (case_is_complete(jobs[j])) say("  " + jobs[j].name + ": complete, same configuration and code: skipped");
+    if (case_is_complete(jobs[j])) say("  " + jobs[j].spec.name + ": complete, same configuration and code: skipped");
     else queue.push_back(j);
   }
 
@@ -175,7 +176,7 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
       w.job = j;
       w.start = Clock::now();
       running.push_back(w);
-      if (!terminal) say("  " + jobs[j].name + ": started");
+      if (!terminal) say("  " + jobs[j].spec.name + ": started");
     }
     if (g_interrupted) {
       for (const Worker& w : running) kill(w.pid, SIGTERM);
@@ -205,7 +206,7 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
       Worker& w = running[k];
       const CaseJob& job = jobs[w.job];
       const double elapsed = std::chrono::duration<double>(Clock::now() - w.start).count();
-      if (elapsed > job.config.limits.wall_time_s + 60.0) kill(w.pid, SIGKILL);
+      if (elapsed > job.spec.config.limits.wall_time_s + 60.0) kill(w.pid, SIGKILL);
       int status = 0;
       if (waitpid(w.pid, &status, WNOHANG) != w.pid) {
         ++k;
@@ -213,19 +214,19 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
       }
       close(w.fd);
       case_seconds += elapsed;
-      std::string line = "  " + job.name + ": ";
+      std::string line = "  " + job.spec.name + ": ";
       if (WIFSIGNALED(status)) {
         const int sig = WTERMSIG(status);
-        const std::string reason = sig == SIGKILL && elapsed > job.config.limits.wall_time_s
+        const std::string reason = sig == SIGKILL && elapsed > job.spec.config.limits.wall_time_s
                                        ? "killed: no step finished within the wall-time limit limits.wall_time_s = " +
-                                             engine::to_text(job.config.limits.wall_time_s) + " s"
+                                             engine::to_text(job.spec.config.limits.wall_time_s) + " s"
                                        : std::string("worker terminated by signal ") + strsignal(sig);
         if (!g_interrupted) mark_dead(job, reason);
         line += g_interrupted ? "interrupted (resumes from its checkpoint on a rerun)" : "FAILED: " + reason;
       } else {
         try {
           const json s = read_json_file(job.folder / "status.json");
-          line += s.value("status", "?") == "complete"
+          line += results::parse_case_status(s.value("status", "")) == results::CaseStatus::complete
                       ? "complete in " + format_duration(s.value("runtime_s", 0.0))
                       : "FAILED: " + s.value("reason", std::string("?"));
         } catch (const std::exception& e) {
@@ -241,7 +242,7 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
       for (const std::string& l : finished_lines) std::printf("%s\n", l.c_str());
       drawn_lines = 0;
       for (const Worker& w : running) {
-        std::printf("  %s\n", progress_line(jobs[w.job].name, w.progress).c_str());
+        std::printf("  %s\n", progress_line(jobs[w.job].spec.name, w.progress).c_str());
         ++drawn_lines;
       }
       std::fflush(stdout);
@@ -249,7 +250,7 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
       for (const std::string& l : finished_lines) say(l);
       if (!options.quiet && std::chrono::duration<double>(Clock::now() - last_log).count() > 10.0) {
         last_log = Clock::now();
-        for (const Worker& w : running) say("  " + progress_line(jobs[w.job].name, w.progress));
+        for (const Worker& w : running) say("  " + progress_line(jobs[w.job].spec.name, w.progress));
       }
     }
   }

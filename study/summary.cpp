@@ -3,16 +3,20 @@
 #include <cmath>
 #include <sstream>
 
-#include "engine/io/atomic_file.hpp"
+#include "results/atomic_file.hpp"
+#include "results/case_status.hpp"
+#include "results/quantities.hpp"
 #include "study/case_runner.hpp"
 #include "study/config_hash.hpp"
 #include "study/json_io.hpp"
-#include "study/quantities.hpp"
 
 namespace study {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using results::CaseStatus;
+using results::kQuantities;
+using results::QuantityInfo;
 
 namespace {
 
@@ -42,11 +46,12 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
   for (const CaseSpec& spec : protocol.cases) {
     const fs::path folder = output / spec.name;
     json entry{{"name", spec.name}, {"grade", spec.grade ? json(*spec.grade) : json(nullptr)},
-               {"directory", spec.name}, {"status", "missing"}, {"reason", "not run"}, {"runtime_s", nullptr}};
+               {"directory", spec.name}, {"status", name(CaseStatus::missing)}, {"reason", "not run"}, {"runtime_s", nullptr}};
     CaseValues v{spec.name, spec.grade, false, {}};
     try {
       const json status = read_json_file(folder / "status.json");
-      entry["status"] = status.value("status", "missing");
+      const auto state = results::parse_case_status(status.value("status", ""));
+      entry["status"] = name(state.value_or(CaseStatus::missing));
       entry["reason"] = status.value("reason", "");
       entry["runtime_s"] = status.value("runtime_s", 0.0);
       // A summary describes the results as they are: the case must hold this configuration,
@@ -54,10 +59,10 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
       const std::string version = status.value("code_version", "");
       entry["code_version"] = version;
       if (status.value("config_hash", "") != config_hash(spec.resolved.dump(), version)) {
-        entry["status"] = "stale";
+        entry["status"] = name(CaseStatus::stale);
         entry["reason"] = "the case folder holds another configuration";
       }
-      if (entry["status"] == "complete") {
+      if (entry["status"] == name(CaseStatus::complete)) {
         const json indices = read_json_file(folder / "indices.json");
         json quantities = json::object(), clinical = json::object(), sensitivity = json::object();
         for (const auto& [key, q] : indices.at("quantities").items()) {
@@ -75,7 +80,7 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
         v.complete = true;
       }
     } catch (const std::exception& e) {
-      entry["status"] = "missing";
+      entry["status"] = name(CaseStatus::missing);
       entry["reason"] = e.what();
     }
     if (!v.complete) s.all_complete = false;
@@ -117,7 +122,7 @@ void write_summary(const StudySummary& summary, const fs::path& output) {
   write_json_atomically(output / "summary.json", summary.json);
   static const char* const quality_keys[] = {"leakage_max", "energy_residual_max", "coupling_iterations_max",
                                              "periodicity"};
-  engine::write_file_atomically(output / "summary.csv", [&](std::ostream& out) {
+  results::write_file_atomically(output / "summary.csv", [&](std::ostream& out) {
     out << "case,grade,status,runtime_s";
     for (const QuantityInfo& q : kQuantities) out << ',' << q.key;
     out << ",severity_tpg,severity_eoa";

@@ -20,11 +20,13 @@ class Error : public std::runtime_error {
 class InvalidInput : public Error {
  public:
   InvalidInput(const std::string& parameter, const std::string& value, const std::string& reason)
-      : Error(parameter + " = " + value + ": " + reason), parameter_(parameter) {}
+      : Error(parameter + " = " + value + ": " + reason), parameter_(parameter), value_(value), reason_(reason) {}
   const std::string& parameter() const { return parameter_; }
+  const std::string& value() const { return value_; }
+  const std::string& reason() const { return reason_; }
 
  private:
-  std::string parameter_;
+  std::string parameter_, value_, reason_;
 };
 
 // A mesh file cannot be read or a mesh is not valid (names the file/line or the entity).

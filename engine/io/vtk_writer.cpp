@@ -10,7 +10,8 @@
 #include <string_view>
 
 #include "engine/common/errors.hpp"
-#include "engine/io/atomic_file.hpp"
+#include "results/atomic_file.hpp"
+#include "results/escape.hpp"
 
 namespace engine {
 namespace {
@@ -39,23 +40,8 @@ void append_raw(std::string& bytes, T value) {
   bytes.append(raw, sizeof(T));
 }
 
-std::string xml_escaped(std::string_view text) {
-  std::string escaped;
-  escaped.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      default: escaped += c;
-    }
-  }
-  return escaped;
-}
-
 std::string array_attributes(std::string_view type, std::string_view name, int components) {
-  return "type=\"" + std::string(type) + "\" Name=\"" + xml_escaped(name) + "\" NumberOfComponents=\"" +
+  return "type=\"" + std::string(type) + "\" Name=\"" + results::xml_escape(name) + "\" NumberOfComponents=\"" +
          std::to_string(components) + "\"";
 }
 
@@ -136,7 +122,7 @@ void write_vtk_xml(const std::filesystem::path& file, std::string_view type, con
   }
   header += "    </Piece>\n  </" + std::string(type) + ">\n  <AppendedData encoding=\"raw\">\n   _";
 
-  write_file_atomically(
+  results::write_file_atomically(
       file,
       [&](std::ostream& out) {
         out << header;
@@ -240,10 +226,10 @@ void PvdCollection::write() const {
       "  <Collection>\n";
   for (const Entry& entry : entries_) {
     text += "    <DataSet timestep=\"" + seventeen_digits(entry.time) + "\" group=\"\" part=\"" +
-            std::to_string(entry.part) + "\" file=\"" + xml_escaped(entry.dataset) + "\"/>\n";
+            std::to_string(entry.part) + "\" file=\"" + results::xml_escape(entry.dataset) + "\"/>\n";
   }
   text += "  </Collection>\n</VTKFile>\n";
-  write_file_atomically(file_, [&text](std::ostream& out) { out << text; });
+  results::write_file_atomically(file_, [&text](std::ostream& out) { out << text; });
 }
 
 }  // namespace engine

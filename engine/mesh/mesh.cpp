@@ -175,6 +175,15 @@ double Mesh::area(int t) const {
   return 0.5 * cross(vertices[b] - vertices[a], vertices[c] - vertices[a]);
 }
 
+double Mesh::cell_size(int t) const { return std::sqrt(2.0 * std::abs(area(t))); }
+
+double Mesh::smallest_edge(int tag) const {
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const auto& e : boundary_edges)
+    if (e.tag == tag) shortest = std::min(shortest, (vertices[e.v[1]] - vertices[e.v[0]]).norm());
+  return shortest;
+}
+
 double Mesh::diameter(int t) const {
   const auto& [a, b, c] = triangles[t];
   return std::max({(vertices[b] - vertices[a]).norm(), (vertices[c] - vertices[b]).norm(),

@@ -34,6 +34,12 @@ struct Mesh {
   double area(int t) const;
   // Diameter of triangle t (longest edge): the element size h_K of the stabilisation.
   double diameter(int t) const;
+  // The cell size of triangle t: sqrt(2 |K|), the spacing h of a structured mesh's half-quads
+  // (sqrt(dx dy) for graded ones), about 0.93 times the side of an equilateral triangle. What
+  // samplers use to resolve the mesh (sections, probes), whatever mesher made it.
+  double cell_size(int t) const;
+  // The shortest boundary edge of the tag [cm] (the resolution along that boundary).
+  double smallest_edge(int tag) const;
   // Vertices that lie on a boundary edge of the given tag, sorted and unique.
   std::vector<int> boundary_vertices(int tag) const;
 };

@@ -229,6 +229,20 @@ SectionSample FieldProbe::sample_section(const Eigen::VectorXd& state, double x,
   return section;
 }
 
+SectionExtent FieldProbe::section_extent(double x) const {
+  const auto [lower, upper] = section_ends(x);
+  SectionExtent e{lower, upper, std::numeric_limits<double>::infinity()};
+  const int b = triangle_buckets_.bucket(x);
+  for (int k = triangle_buckets_.start[b]; k < triangle_buckets_.start[b + 1]; ++k) {
+    const int t = triangle_buckets_.items[k];
+    const auto& v = mesh_.triangles[t];
+    const double x0 = std::min({mesh_.vertices[v[0]].x(), mesh_.vertices[v[1]].x(), mesh_.vertices[v[2]].x()});
+    const double x1 = std::max({mesh_.vertices[v[0]].x(), mesh_.vertices[v[1]].x(), mesh_.vertices[v[2]].x()});
+    if (x0 <= x && x <= x1) e.smallest_cell = std::min(e.smallest_cell, mesh_.cell_size(t));
+  }
+  return e;
+}
+
 SectionIntegrals FieldProbe::integrate_section(const Eigen::VectorXd& state, double x) const {
   check_state(state);
   section_ends(x);  // validates x

@@ -28,6 +28,12 @@ struct SectionSample {
   std::vector<char> inside;  // 0 only where a non-convex mesh leaves a gap inside [lower, upper]
 };
 
+// Where the section x = const lies and how finely the mesh resolves it.
+struct SectionExtent {
+  double lower = 0.0, upper = 0.0;  // ordinates of the section's ends
+  double smallest_cell = 0.0;       // the smallest Mesh::cell_size of the triangles it crosses [cm]
+};
+
 // Integrals over the section x = const, [cm^k per unit depth]. Exact (to rounding) for the P1
 // fields: along the section they are piecewise linear between the crossings of triangle edges,
 // and each piece is integrated exactly (trapezoid, Simpson for quadratics, 2-point Gauss for the
@@ -61,6 +67,10 @@ class FieldProbe {
   // of the sinus). Throws InvalidInput("section x", ...) when x is outside the mesh,
   // InvalidInput("section n", ...) when n < 2.
   SectionSample sample_section(const Eigen::VectorXd& state, double x, int n) const;
+
+  // The ends of the section x = const and the size of the cells it crosses. Throws as
+  // sample_section for an x outside the mesh.
+  SectionExtent section_extent(double x) const;
 
   // Integrals over every piece of x = const inside the mesh (clipped triangle by triangle; a mesh
   // edge lying on the line is counted once). Throws InvalidInput("section x", ...) when x is

@@ -7,7 +7,7 @@
 #include <iterator>
 #include <string>
 
-#include "engine/io/atomic_file.hpp"
+#include "results/atomic_file.hpp"
 
 namespace engine {
 
@@ -59,8 +59,7 @@ std::string encode(std::uint32_t kind, long step, std::uint64_t vertices,
 }
 
 void write_bytes(const std::filesystem::path& file, const std::string& bytes) {
-  write_file_atomically(file, [&bytes](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); },
-                        true);
+  results::write_file_atomically(file, bytes);
 }
 
 [[noreturn]] void fail(const std::filesystem::path& file, const std::string& reason) {
@@ -164,36 +163,6 @@ CheckpointContent read_checkpoint(const std::filesystem::path& file, FluidSolver
     fail(file, std::string("does not match this run: ") + e.what());
   }
   return {d.step, std::move(d.blocks[1])};
-}
-
-CheckpointObserver::CheckpointObserver(std::filesystem::path file, FsiSolver& fsi, long every, Extra extra)
-    : file_(std::move(file)), fsi_(&fsi), every_(every), extra_(std::move(extra)) {
-  require(every >= 1, "checkpoint interval", static_cast<double>(every), "must be at least 1 step");
-}
-
-CheckpointObserver::CheckpointObserver(std::filesystem::path file, FluidSolver& fluid, long every, Extra extra)
-    : file_(std::move(file)), fluid_(&fluid), every_(every), extra_(std::move(extra)) {
-  require(every >= 1, "checkpoint interval", static_cast<double>(every), "must be at least 1 step");
-}
-
-void CheckpointObserver::on_step(const FsiSolver& fsi, long n) {
-  if (!fsi_ || &fsi != fsi_) throw Error("CheckpointObserver for " + file_.string() + ": called with another solver");
-  if (n % every_ != 0) return;
-  const std::vector<double> extra = extra_ ? extra_() : std::vector<double>{};
-  write_checkpoint(file_, fsi, n, extra);
-  fsi_->request_refactorisation();
-  ++written_;
-  last_step_ = n;
-}
-
-void CheckpointObserver::on_step(const FluidSolver& fluid, long n) {
-  if (!fluid_ || &fluid != fluid_) throw Error("CheckpointObserver for " + file_.string() + ": called with another solver");
-  if (n % every_ != 0) return;
-  const std::vector<double> extra = extra_ ? extra_() : std::vector<double>{};
-  write_checkpoint(file_, fluid, n, extra);
-  fluid_->request_refactorisation();
-  ++written_;
-  last_step_ = n;
 }
 
 }  // namespace engine

@@ -4,19 +4,16 @@
 // and step count, the structure's committed state and history, the coupling's carry-over — and
 // the caller's own accumulators ("extra"), doubles stored bit for bit. A run restarted from the
 // checkpoint of step k reproduces the uninterrupted run bit for bit, provided the uninterrupted
-// run called request_refactorisation() right after writing it (CheckpointObserver does): the
-// LU factors are not saved, so both runs factorise afresh at step k + 1.
+// run called request_refactorisation() right after writing it (engine::run does): the LU factors
+// are not saved, so both runs factorise afresh at step k + 1.
 #include <cstdint>
 #include <filesystem>
-#include <functional>
 #include <span>
 #include <vector>
 
 #include "engine/common/errors.hpp"
 #include "engine/fluid/fluid_solver.hpp"
 #include "engine/run/fsi_solver.hpp"
-#include "engine/run/time_loop.hpp"
-#include "engine/run/valve_run.hpp"
 
 namespace engine {
 
@@ -33,7 +30,7 @@ struct CheckpointContent {
 
 // Writes the checkpoint of `fsi` (its fluid, structure and coupling) after step `step`, atomically
 // (write_file_atomically: `file` holds the previous or the new checkpoint, never a torn one).
-// Throws engine::Error naming the file if writing fails.
+// Throws results::Error naming the file if writing fails.
 void write_checkpoint(const std::filesystem::path& file, const FsiSolver& fsi, long step,
                       std::span<const double> extra = {});
 // The same for a fluid-only run.
@@ -47,32 +44,5 @@ void write_checkpoint(const std::filesystem::path& file, const FluidSolver& flui
 // another mesh (vertex count) or another structure (parameters, multiplier points).
 CheckpointContent read_checkpoint(const std::filesystem::path& file, FsiSolver& fsi);
 CheckpointContent read_checkpoint(const std::filesystem::path& file, FluidSolver& fluid);
-
-// Writes a checkpoint every `every` steps (n = every, 2 every, ...) and then calls the solver's
-// request_refactorisation(), so the run that goes on and a run restarted from the file factorise
-// at the same steps. `extra` (may be empty) supplies the caller's accumulators as of step n: put
-// the observers that update them before this one in the observer list. One class for both loops:
-// construct it with the FsiSolver for run_valve, with the FluidSolver for run_time_loop.
-class CheckpointObserver final : public ValveObserver, public StepObserver {
- public:
-  using Extra = std::function<std::vector<double>()>;
-  CheckpointObserver(std::filesystem::path file, FsiSolver& fsi, long every, Extra extra = {});
-  CheckpointObserver(std::filesystem::path file, FluidSolver& fluid, long every, Extra extra = {});
-
-  void on_step(const FsiSolver& fsi, long n) override;
-  void on_step(const FluidSolver& fluid, long n) override;
-  const std::filesystem::path& file() const { return file_; }
-  long written() const { return written_; }  // checkpoints written so far
-  long last_step() const { return last_step_; }  // step of the last one (0: none yet)
-
- private:
-  std::filesystem::path file_;
-  FsiSolver* fsi_ = nullptr;
-  FluidSolver* fluid_ = nullptr;
-  long every_;
-  Extra extra_;
-  long written_ = 0;
-  long last_step_ = 0;
-};
 
 }  // namespace engine

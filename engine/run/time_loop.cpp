@@ -7,6 +7,11 @@
 
 namespace engine {
 
+void validate(const TimeGrid& grid) {
+  require(grid.dt > 0.0 && std::isfinite(grid.dt), "time.dt", grid.dt, "time step must be positive");
+  require(grid.steps >= 0, "time.steps", static_cast<double>(grid.steps), "must be non-negative");
+}
+
 std::vector<long> snapshot_steps(const TimeGrid& grid, const std::vector<double>& times) {
   std::vector<long> steps;
   for (double t : times) {
@@ -17,11 +22,6 @@ std::vector<long> snapshot_steps(const TimeGrid& grid, const std::vector<double>
   std::sort(steps.begin(), steps.end());
   steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
   return steps;
-}
-
-void run_time_loop(FluidSolver& solver, const TimeGrid& grid, const std::vector<StepObserver*>& observers,
-                   long first_step) {
-  run_steps(solver, solver.time(), grid, observers, first_step);
 }
 
 }  // namespace engine

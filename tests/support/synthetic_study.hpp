@@ -18,10 +18,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/io/atomic_file.hpp"
-#include "engine/io/csv_writer.hpp"
 #include "engine/io/vtk_writer.hpp"
 #include "engine/mesh/structured_mesher.hpp"
+#include "results/atomic_file.hpp"
+#include "results/records.hpp"
 
 namespace test_support {
 
@@ -43,7 +43,7 @@ struct SyntheticStudy {
 namespace synthetic_detail {
 
 inline void write_json(const std::filesystem::path& file, const nlohmann::json& j) {
-  engine::write_file_atomically(file, [&](std::ostream& out) { out << j.dump(2) << "\n"; });
+  results::write_file_atomically(file, j.dump(2) + "\n");
 }
 
 inline double p_in(double t) {  // SPEC §1 pulse, p0 = 500, period 0.8
@@ -183,47 +183,45 @@ inline SyntheticStudy write_synthetic_study(const std::filesystem::path& dir, co
     complete.push_back(c.name);
     complete_grades.push_back(c.grade);
 
-    // series.csv: the valve series columns, size.steps records over t in [0, 4].
+    // series.csv: the valve series (results::StepRecord), size.steps records over t in [0, 4].
     {
-      const std::vector<std::string> names{"step", "t", "p_in", "theta", "omega", "tip_y", "contact", "Q_in", "Q_out",
-                                           "Q_valve", "E_k", "E_s", "dEk_dt", "dEs_dt", "P_in", "P_out", "P_visc",
-                                           "P_valve", "D_time", "D_pstab", "D_supg", "D_backflow", "D_struct", "P_clamp",
-                                           "P_num", "leakage", "moment", "F_x", "F_y", "coupling_iterations",
-                                           "multiplier_condition"};
-      std::vector<engine::CsvColumn> cols;
-      for (const auto& n : names) {
-        std::string unit = "1";
-        if (n == "t") unit = "s";
-        else if (n == "p_in") unit = "dyn/cm^2";
-        else if (n == "theta") unit = "deg";
-        else if (n == "omega") unit = "rad/s";
-        else if (n == "tip_y") unit = "cm";
-        else if (n[0] == 'Q') unit = "cm^2/s";
-        else if (n == "E_k" || n == "E_s") unit = "erg/cm";
-        else if (n[0] == 'P' || n[0] == 'D' || n == "dEk_dt" || n == "dEs_dt") unit = "erg/(s cm)";
-        else if (n == "moment") unit = "dyn";
-        else if (n == "F_x" || n == "F_y") unit = "dyn/cm";
-        cols.push_back({n, unit});
-      }
-      engine::CsvWriter w(cd / "series.csv", cols);
+      results::CsvWriter w(cd / "series.csv", results::columns_of<results::StepRecord>());
       for (int n = 1; n <= size.steps; ++n) {
         const double t = n * dt;
         const double th = theta(t, c.grade);
-        const double tip = 1 - 0.8 * std::sin(th * std::numbers::pi / 180);
         const double q = 300 * (1 - 0.5 * s) * std::sin(2 * std::numbers::pi * t / 0.8);
-        const double visc = (200 + 600 * s) * std::pow(std::sin(std::numbers::pi * t / 0.8), 2);
-        const double valve = 400 * s * std::sin(2 * std::numbers::pi * t / 0.8) * std::exp(-std::fmod(t, 0.8) * 5);
-        std::vector<double> row{static_cast<double>(n), t, p_in(t), th, 0.0, tip, th <= c.grade ? 1.0 : (th >= 90 ? 2.0 : 0.0),
-                                q, q, q, 10 + q * q * 1e-4, 0.01, 0, 0, p_in(t) * q * 0.01, 0, visc, valve, 5, 30, 1, 0, 0.1,
-                                0, 1e-12, 0.3, 1.0, 2.0, 0.1, 3, 2.0};
-        w.append(row);
+        results::StepRecord r;
+        r.step = n;
+        r.t = t;
+        r.p_in = p_in(t);
+        r.theta = th;
+        r.omega = 0.0;
+        r.tip_y = 1 - 0.8 * std::sin(th * std::numbers::pi / 180);
+        r.contact = th <= c.grade ? 1 : (th >= 90 ? 2 : 0);
+        r.Q_in = r.Q_out = r.Q_valve = q;
+        r.E_k = 10 + q * q * 1e-4;
+        r.E_s = 0.01;
+        r.P_in = p_in(t) * q * 0.01;
+        r.P_visc = (200 + 600 * s) * std::pow(std::sin(std::numbers::pi * t / 0.8), 2);
+        r.P_valve = 400 * s * std::sin(2 * std::numbers::pi * t / 0.8) * std::exp(-std::fmod(t, 0.8) * 5);
+        r.D_time = 5;
+        r.D_pstab = 30;
+        r.D_supg = 1;
+        r.D_struct = 0.1;
+        r.P_num = 1e-12;
+        r.leakage = 0.3;
+        r.moment = 1.0;
+        r.F_x = 2.0;
+        r.F_y = 0.1;
+        r.coupling_iterations = 3;
+        r.multiplier_condition = 2.0;
+        w.append(results::row_of(r));
       }
       w.commit();
     }
     // sections.csv (a few steps of the last two cycles) and profiles.csv.
     {
-      engine::CsvWriter w(cd / "sections.csv", {{"step", "1"}, {"t", "s"}, {"x", "cm"}, {"Q", "cm^2/s"}, {"p_mean", "dyn/cm^2"},
-                                                 {"u_max", "cm/s"}, {"a_jet", "cm"}, {"energy_flux", "erg/(s cm)"}});
+      results::CsvWriter w(cd / "sections.csv", results::columns_of<results::SectionRecord>());
       for (int n = size.steps * 6 / 10; n <= size.steps; n += size.steps / 10)
         for (double x : {1.0, 2.5, 3.0, 3.5, 5.0}) {
           const std::vector<double> row{static_cast<double>(n), n * dt, x, 400.0, 500 * (1 - x / 6), 30.0, 1.2 - 0.1 * x, 1e4};
@@ -232,7 +230,7 @@ inline SyntheticStudy write_synthetic_study(const std::filesystem::path& dir, co
       w.commit();
     }
     {
-      engine::CsvWriter w(cd / "profiles.csv", {{"x", "cm"}, {"t", "s"}, {"y", "cm"}, {"ux", "cm/s"}, {"uy", "cm/s"}, {"p", "dyn/cm^2"}});
+      results::CsvWriter w(cd / "profiles.csv", results::columns_of<results::ProfileRecord>());
       for (double x : {1.0, 2.9 + 0.3 * s, 5.0})
         for (int j = 0; j <= 16; ++j) {
           const double y = -1 + j / 8.0;
@@ -245,8 +243,7 @@ inline SyntheticStudy write_synthetic_study(const std::filesystem::path& dir, co
     std::vector<int> steps;
     for (double ts : study.snapshot_times) steps.push_back(static_cast<int>(std::lround(ts / dt)));
     {
-      engine::CsvWriter w(cd / "axis.csv", {{"step", "1"}, {"t", "s"}, {"x", "cm"}, {"ux", "cm/s"}, {"p", "dyn/cm^2"},
-                                             {"p_total", "dyn/cm^2"}});
+      results::CsvWriter w(cd / "axis.csv", results::columns_of<results::AxisRecord>());
       const int samples = static_cast<int>(std::lround(6.0 / (size.h / 2)));
       for (std::size_t k = 0; k < steps.size(); ++k)
         for (int i = 0; i <= samples; ++i) {
@@ -356,7 +353,7 @@ inline SyntheticStudy write_synthetic_study(const std::filesystem::path& dir, co
   write_json(dir / "summary.json", summary);
 
   // summary.csv
-  engine::write_file_atomically(dir / "summary.csv", [&](std::ostream& out) {
+  results::write_file_atomically(dir / "summary.csv", [&](std::ostream& out) {
     out << "case,grade,status,runtime_s";
     for (const auto& [key, units] : synthetic_keys()) out << "," << key;
     out << ",severity_tpg,severity_eoa,leakage_max,energy_residual_max,coupling_iterations_max,periodicity,reason\n";

@@ -1,6 +1,7 @@
-// Checkpoint / restart (engine/run/checkpoint.hpp): a run killed after its checkpoint of step k
-// and restarted from it produces the same files, byte for byte, as the uninterrupted run — the
-// series, the snapshots and their .pvd, the later checkpoints and the caller's accumulators. k is
+// Checkpoint / restart through the engine's entry point (engine::run with resume_from): a run
+// killed after its checkpoint of step k and restarted from it produces the same files, byte for
+// byte, as the uninterrupted run — the series, the snapshots and their .pvd, the later
+// checkpoints and the observers' own state (here an accumulator). k is
 // chosen not to be a refactorisation step (k = 37: neither 1 mod 10 nor a multiple of 10), so the
 // restart relies on the refresh the checkpoint writer requests, not on the schedule. The "kill"
 // is an observer that throws a few steps after the checkpoint: every object is destroyed, the
@@ -21,9 +22,9 @@
 #include "engine/mesh/structured_mesher.hpp"
 #include "engine/run/channel_flow.hpp"
 #include "engine/run/checkpoint.hpp"
-#include "engine/run/fluid_observers.hpp"
 #include "engine/run/fsi_solver.hpp"
-#include "engine/run/valve_run.hpp"
+#include "engine/run/run.hpp"
+#include "engine/run/series_writer.hpp"
 #include "engine/structure/rigid_leaflet.hpp"
 
 using namespace engine;
@@ -65,64 +66,56 @@ class Folder {
 
 struct SimulatedKill {};
 
-// Throws after step `at`: the run stops as if killed (observers see on_finish(false), so nothing
-// is committed), and the test destroys every object.
-template <class Base, class Solver>
-class Killer : public Base {
+// Throws after step `at` (0: never): the run stops as if killed (observers see RunEnd::aborted,
+// so nothing is committed), and the test destroys every object.
+class Killer : public Observer {
  public:
   explicit Killer(long at) : at_(at) {}
-  void on_step(const Solver&, long n) override {
-    if (n == at_) throw SimulatedKill{};
+  void on_step(const StepView& step) override {
+    if (step.record.step == at_) throw SimulatedKill{};
   }
 
  private:
   long at_;
 };
 
-// The caller's own accumulators (what the study keeps across steps): here the integrated viscous
-// dissipation and inlet work, carried through the checkpoint's extra values.
-template <class Base, class Solver>
-class Accumulator : public Base {
+// An observer's own accumulators (what the study keeps across steps): the integrated viscous
+// dissipation and inlet work, carried through the checkpoint as the observer's saved state.
+class Accumulator : public Observer {
  public:
   explicit Accumulator(double dt) : dt_(dt) {}
-  void on_step(const Solver& s, long) override {
-    const EnergyBudget& e = fluid_of(s).energy();
-    viscous += dt_ * e.viscous_dissipation;
-    inlet += dt_ * e.boundary("inlet")->power_in();
+  void on_step(const StepView& step) override {
+    viscous += dt_ * step.record.P_visc;
+    inlet += dt_ * step.record.P_in;
   }
-  std::vector<double> values() const { return {viscous, inlet}; }
-  void restore(const std::vector<double>& v) {
+  std::vector<double> saved_state() const override { return {viscous, inlet}; }
+  void restore_state(std::span<const double> v) override {
     ASSERT_EQ(v.size(), 2u);
     viscous = v[0];
     inlet = v[1];
   }
+  std::vector<double> values() const { return {viscous, inlet}; }
   double viscous = 0, inlet = 0;
 
  private:
-  static const FluidSolver& fluid_of(const FluidSolver& f) { return f; }
-  static const FluidSolver& fluid_of(const FsiSolver& f) { return f.fluid(); }
   double dt_;
 };
 
 // Records θ and the contact flag, to state what the compared window covers.
-class LeafletWatch : public ValveObserver {
+class LeafletWatch : public Observer {
  public:
-  explicit LeafletWatch(const RigidLeaflet& l) : leaflet_(l) {}
-  void on_step(const FsiSolver&, long) override {
-    const double theta = RigidLeaflet::theta_deg(leaflet_.state());
-    theta_min = std::min(theta_min, theta);
-    theta_max = std::max(theta_max, theta);
-    if (RigidLeaflet::contact(leaflet_.state()) == Contact::block_stop) ++steps_at_block;
+  void on_step(const StepView& step) override {
+    theta_min = std::min(theta_min, step.record.theta);
+    theta_max = std::max(theta_max, step.record.theta);
+    if (step.record.contact == static_cast<int>(Contact::block_stop)) ++steps_at_block;
   }
   double theta_min = 1e300, theta_max = -1e300;
   long steps_at_block = 0;
-
- private:
-  const RigidLeaflet& leaflet_;
 };
 
 // ---------------------------------------------------------------- the valve (paper Test 1)
 
+// Objects built by hand, for the checkpoint functions tested below the entry point.
 struct ValveCase {
   explicit ValveCase(double block_deg = 45.0, bool refactorise_every_step = true) {
     ChannelMeshParams mp;
@@ -150,62 +143,50 @@ long valve_steps() {
   return 240;
 }
 
-TimeGrid valve_grid(long steps = valve_steps()) {
-  TimeGrid grid;
-  grid.dt = 1e-3;
-  grid.steps = steps;
-  return grid;
-}
-
-std::vector<double> valve_snapshot_times(const TimeGrid& g) {
-  std::vector<double> times;
+// Paper Test 1 case 3 at h = 1/16 writing into `folder`, checkpoints every restart_step steps.
+CaseInput valve_input(const fs::path& folder, long steps, bool refactorise_every_step) {
+  CaseInput in;
+  in.mesh.h = 1.0 / 16;
+  in.boundaries.inlet_pressure = PaperPulse{};
+  RigidLeafletParams lp;
+  lp.block_deg = 45.0;
+  in.structure = lp;
+  in.coupling.refactorise_every_step = refactorise_every_step;
+  in.time.grid.dt = 1e-3;
+  in.time.grid.steps = steps;
   for (const double t : {0.02, 0.06, 0.21})
-    if (t < g.time(g.steps)) times.push_back(t);
-  times.push_back(g.time(g.steps));
-  return times;
+    if (t < in.time.grid.time(steps)) in.output.snapshot_times.push_back(t);
+  in.output.snapshot_times.push_back(in.time.grid.time(steps));
+  in.output.folder = folder;
+  in.output.checkpoint_every = restart_step;
+  return in;
 }
 
-// One valve run in `folder` from `first_step` (1: fresh, k + 1: restored), optionally killed.
-struct ValveRunResult {
+struct RunResult {
   double seconds = 0;
+  RunSummary summary;
   std::vector<double> accumulated;
   double theta_min = 0, theta_max = 0;
   long steps_at_block = 0;
-  long checkpoints = 0;
 };
 
-ValveRunResult run_valve_case(const fs::path& folder, long first_step, long kill_at, long steps = valve_steps(),
-                              bool refactorise_every_step = true) {
+// One run of `input` (fresh, or resumed from its folder's checkpoint), optionally killed.
+RunResult run_case(const CaseInput& input, bool resume, long kill_at) {
   const auto start = std::chrono::steady_clock::now();
-  ValveCase c(45.0, refactorise_every_step);
-  const TimeGrid grid = valve_grid(steps);
-  Accumulator<ValveObserver, FsiSolver> accumulator(grid.dt);
-  const long resume = first_step - 1;
-  if (resume > 0) {
-    const CheckpointContent content = read_checkpoint(folder / "checkpoint.bin", *c.fsi);
-    EXPECT_EQ(content.step, resume);
-    accumulator.restore(content.extra);
-  }
-  // After read_checkpoint: the series recorder takes E_s of the restored leaflet.
-  ValveSeriesRecorder series(folder / "series.csv", c.mesh, *c.leaflet, c.pulse, c.leaflet->params().hinge.x(),
-                             grid.dt, resume);
-  ValveSnapshotWriter snapshots(folder, grid, valve_snapshot_times(grid), resume);
-  CheckpointObserver checkpoint(folder / "checkpoint.bin", *c.fsi, restart_step,
-                                [&accumulator] { return accumulator.values(); });
-  LeafletWatch watch(*c.leaflet);
-  Killer<ValveObserver, FsiSolver> killer(kill_at);
-  std::vector<ValveObserver*> observers{&series, &snapshots, &accumulator, &checkpoint, &watch};
-  if (kill_at > 0) observers.push_back(&killer);
-  ValveRunResult r;
+  Accumulator accumulator(input.time.grid.dt);
+  LeafletWatch watch;
+  Killer killer(kill_at);
+  RunResult r;
   try {
-    run_valve(*c.fsi, grid, observers, first_step);
+    std::optional<fs::path> from;
+    if (resume) from = input.output.folder / "checkpoint.bin";
+    r.summary = run(input, {&accumulator, &watch, &killer}, from);
   } catch (const SimulatedKill&) {
   }
   r.accumulated = accumulator.values();
   r.theta_min = watch.theta_min;
   r.theta_max = watch.theta_max;
   r.steps_at_block = watch.steps_at_block;
-  r.checkpoints = checkpoint.written();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
@@ -224,33 +205,35 @@ void expect_same_files(const fs::path& reference, const fs::path& restarted) {
 
 TEST(CheckpointRestart, ValveRestartAtANonRefreshStepIsBitIdentical) {
   Folder reference("valve_reference"), restarted("valve_restarted");
-  const ValveRunResult full = run_valve_case(reference.path(), 1, 0);
+  const long steps = valve_steps();
+  const RunResult full = run_case(valve_input(reference.path(), steps, true), false, 0);
   ASSERT_TRUE(fs::exists(reference.path() / "series.csv"));
 
-  const ValveRunResult killed = run_valve_case(restarted.path(), 1, kill_step);
+  const CaseInput input = valve_input(restarted.path(), steps, true);
+  const RunResult killed = run_case(input, false, kill_step);
   EXPECT_FALSE(fs::exists(restarted.path() / "series.csv"));  // killed: only the .partial
   ASSERT_TRUE(fs::exists(restarted.path() / "series.csv.partial"));
   const auto checkpoint_size = fs::file_size(restarted.path() / "checkpoint.bin");
-  const ValveRunResult resumed_killed = run_valve_case(restarted.path(), restart_step + 1, second_kill_step);
+  const RunResult resumed_killed = run_case(input, true, second_kill_step);
   EXPECT_FALSE(fs::exists(restarted.path() / "series.csv"));
   EXPECT_GT(resumed_killed.steps_at_block, 0);  // killed while at the stop
-  const ValveRunResult resumed = run_valve_case(restarted.path(), second_restart_step + 1, 0);
+  const RunResult resumed = run_case(input, true, 0);
+  EXPECT_EQ(resumed.summary.first_step, second_restart_step + 1);
 
-  const TimeGrid grid = valve_grid();
   std::printf("valve: N = %ld steps, restarts after steps %ld and %ld (killed after %ld and %ld); theta in "
               "[%.3f, %.3f] deg, %ld steps at the 45 deg stop; checkpoint %ju bytes; %.1f s uninterrupted, "
               "%.1f + %.1f + %.1f s killed, resumed and killed, resumed\n",
-              grid.steps, restart_step, second_restart_step, kill_step, second_kill_step, full.theta_min,
-              full.theta_max, full.steps_at_block, static_cast<std::uintmax_t>(checkpoint_size), full.seconds,
-              killed.seconds, resumed_killed.seconds, resumed.seconds);
+              steps, restart_step, second_restart_step, kill_step, second_kill_step, full.theta_min, full.theta_max,
+              full.steps_at_block, static_cast<std::uintmax_t>(checkpoint_size), full.seconds, killed.seconds,
+              resumed_killed.seconds, resumed.seconds);
   expect_same_files(reference.path(), restarted.path());
   EXPECT_TRUE(read_bytes(reference.path() / "series.csv") == read_bytes(restarted.path() / "series.csv"));
-  EXPECT_EQ(full.accumulated, resumed.accumulated);  // exact: the extra values are bit for bit
-  EXPECT_EQ(full.checkpoints, grid.steps / restart_step);
+  EXPECT_EQ(full.accumulated, resumed.accumulated);  // exact: the saved state is bit for bit
+  EXPECT_EQ(full.summary.checkpoints, steps / restart_step);
   // The window exercises the coupling, not a leaflet at rest: θ moves by tens of degrees.
   EXPECT_EQ(full.theta_min, 45.0);
   EXPECT_GT(full.theta_max, 89.9);
-  EXPECT_GT(full.steps_at_block, grid.steps - second_restart_step);  // on the stop at the second restart
+  EXPECT_GT(full.steps_at_block, steps - second_restart_step);  // on the stop at the second restart
 }
 
 // FsiParams::refactorise_every_step = false: the augmented system is factorised on the fluid's
@@ -259,9 +242,10 @@ TEST(CheckpointRestart, ValveRestartAtANonRefreshStepIsBitIdentical) {
 TEST(CheckpointRestart, ValveWithTheFluidsFactorisationScheduleRestartsBitIdentically) {
   Folder reference("valve_schedule_reference"), restarted("valve_schedule_restarted");
   const long steps = 60;
-  const ValveRunResult full = run_valve_case(reference.path(), 1, 0, steps, false);
-  run_valve_case(restarted.path(), 1, kill_step, steps, false);
-  const ValveRunResult resumed = run_valve_case(restarted.path(), restart_step + 1, 0, steps, false);
+  const RunResult full = run_case(valve_input(reference.path(), steps, false), false, 0);
+  const CaseInput input = valve_input(restarted.path(), steps, false);
+  run_case(input, false, kill_step);
+  const RunResult resumed = run_case(input, true, 0);
   std::printf("valve, fluid schedule: N = %ld, restart after %ld; theta in [%.3f, %.3f] deg; %.1f s, %.1f s resumed\n",
               steps, restart_step, full.theta_min, full.theta_max, full.seconds, resumed.seconds);
   expect_same_files(reference.path(), restarted.path());
@@ -270,6 +254,7 @@ TEST(CheckpointRestart, ValveWithTheFluidsFactorisationScheduleRestartsBitIdenti
 
 // ---------------------------------------------------------------- the tube without valve
 
+// Objects built by hand, for the checkpoint functions tested below the entry point.
 struct TubeCase {
   explicit TubeCase(double h = 1.0 / 16) {
     ChannelMeshParams mp;
@@ -286,67 +271,41 @@ struct TubeCase {
   std::unique_ptr<FluidSolver> fluid;
 };
 
-TimeGrid tube_grid() {
-  TimeGrid grid;
-  grid.dt = 1e-3;
-  grid.steps = 120;
-  return grid;
-}
-
-struct TubeRunResult {
-  double seconds = 0;
-  std::vector<double> accumulated;
-  long factorisations = 0, krylov_solves = 0;
-};
-
-TubeRunResult run_tube_case(const fs::path& folder, long first_step, long kill_at) {
-  const auto start = std::chrono::steady_clock::now();
-  TubeCase c;
-  const TimeGrid grid = tube_grid();
-  Accumulator<StepObserver, FluidSolver> accumulator(grid.dt);
-  const long resume = first_step - 1;
-  if (resume > 0) {
-    const CheckpointContent content = read_checkpoint(folder / "checkpoint.bin", *c.fluid);
-    EXPECT_EQ(content.step, resume);
-    accumulator.restore(content.extra);
-  }
-  SeriesRecorder series(folder / "series.csv", c.pulse, "inlet", "outlet", resume);
-  SnapshotWriter snapshots(folder, grid, {0.01, 0.05, grid.time(grid.steps)}, resume);
-  if (resume == 0) snapshots.write(*c.fluid, 0);  // the initial state, as the study writes it
-  CheckpointObserver checkpoint(folder / "checkpoint.bin", *c.fluid, restart_step,
-                                [&accumulator] { return accumulator.values(); });
-  Killer<StepObserver, FluidSolver> killer(kill_at);
-  std::vector<StepObserver*> observers{&series, &snapshots, &accumulator, &checkpoint};
-  if (kill_at > 0) observers.push_back(&killer);
-  try {
-    run_time_loop(*c.fluid, grid, observers, first_step);
-  } catch (const SimulatedKill&) {
-  }
-  TubeRunResult r;
-  r.accumulated = accumulator.values();
-  r.factorisations = c.fluid->solver_counts().factorisations;
-  r.krylov_solves = c.fluid->solver_counts().krylov_solves;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return r;
+// The channel without structure: a CaseInput without a structure, snapshots of the initial state
+// (t = 0) and three later times.
+CaseInput tube_input(const fs::path& folder) {
+  CaseInput in;
+  in.mesh.h = 1.0 / 16;
+  in.boundaries.inlet_pressure = PaperPulse{};
+  in.fluid.linear_solver.refactorisation_interval = 10;  // LU on steps 1, 11, 21, 31, GMRES in between
+  in.time.grid.dt = 1e-3;
+  in.time.grid.steps = 120;
+  in.output.folder = folder;
+  in.output.snapshot_times = {0.0, 0.01, 0.05, in.time.grid.time(120)};
+  in.output.checkpoint_every = restart_step;
+  return in;
 }
 
 TEST(CheckpointRestart, FluidRestartAtANonRefreshStepIsBitIdentical) {
   Folder reference("tube_reference"), restarted("tube_restarted");
-  const TubeRunResult full = run_tube_case(reference.path(), 1, 0);
-  const TubeRunResult killed = run_tube_case(restarted.path(), 1, kill_step);
+  const RunResult full = run_case(tube_input(reference.path()), false, 0);
+  const CaseInput input = tube_input(restarted.path());
+  const RunResult killed = run_case(input, false, kill_step);
   EXPECT_FALSE(fs::exists(restarted.path() / "series.csv"));
   const auto checkpoint_size = fs::file_size(restarted.path() / "checkpoint.bin");
-  const TubeRunResult resumed = run_tube_case(restarted.path(), restart_step + 1, 0);
+  const RunResult resumed = run_case(input, true, 0);
   std::printf("tube: N = %ld steps, restart after step %ld; checkpoint %ju bytes; LU factorisations %ld "
-              "(uninterrupted), %ld + %ld (killed + resumed); %.1f s + %.1f s + %.1f s\n",
-              tube_grid().steps, restart_step, static_cast<std::uintmax_t>(checkpoint_size), full.factorisations,
-              killed.factorisations, resumed.factorisations, full.seconds, killed.seconds, resumed.seconds);
+              "(uninterrupted), %ld (resumed); %.1f s + %.1f s + %.1f s\n",
+              input.time.grid.steps, restart_step, static_cast<std::uintmax_t>(checkpoint_size),
+              full.summary.linear_solver.factorisations, resumed.summary.linear_solver.factorisations, full.seconds,
+              killed.seconds, resumed.seconds);
   expect_same_files(reference.path(), restarted.path());
   EXPECT_EQ(full.accumulated, resumed.accumulated);
+  EXPECT_TRUE(fs::exists(reference.path() / "fields_000000.vtu"));  // the initial state, requested at t = 0
   // Uninterrupted: steps 1, 11, 21, 31, 38 (the refresh after the checkpoint of 37), 41, 51, 61,
   // 71, 75 (after 74), 81, 91, 101, 111, 112 (after 111): 15. GMRES on the stale LU in between.
-  EXPECT_EQ(full.factorisations, 15);
-  EXPECT_EQ(full.krylov_solves, tube_grid().steps - 15);
+  EXPECT_EQ(full.summary.linear_solver.factorisations, 15);
+  EXPECT_EQ(full.summary.linear_solver.krylov_solves, input.time.grid.steps - 15);
 }
 
 // ---------------------------------------------------------------- refused checkpoints
@@ -467,31 +426,41 @@ TEST_F(RefusedCheckpoint, AnotherValveIsRefused) {
 
 namespace {
 
-// The loop refuses a first step that does not follow the restored one, and a resumed series
+// A checkpoint of another time grid, or beyond the run's last step, is refused; a resumed series
 // refuses to continue at another step than the one after its checkpoint.
 TEST_F(RefusedCheckpoint, ARestartMustContinueAtTheStepAfterTheCheckpoint) {
-  TubeCase c;
-  EXPECT_EQ(read_checkpoint(file(), *c.fluid).step, 3);
-  TimeGrid grid;
-  grid.steps = 10;
+  CaseInput input;
+  input.mesh.h = 1.0 / 16;
+  input.boundaries.inlet_pressure = PaperPulse{};
+  input.fluid.linear_solver.refactorisation_interval = 10;
+  input.time.grid.steps = 10;
+  input.time.grid.dt = 2e-3;  // the checkpoint's run had dt = 1e-3
   try {
-    run_time_loop(*c.fluid, grid, {}, 5);
+    run(input, {}, file());
     FAIL() << "accepted";
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("solver time at restart"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(run_time_loop(*c.fluid, grid, {}, 12), InvalidInput);  // beyond steps + 1
+  input.time.grid.dt = 1e-3;
+  input.time.grid.steps = 2;  // the checkpoint is of step 3
+  EXPECT_THROW(run(input, {}, file()), CheckpointError);
+
+  TubeCase c;
   const fs::path series = folder_.path() / "series.csv";
-  TubeCase stepped;
   {
-    SeriesRecorder fresh(series, c.pulse);
+    SeriesWriter fresh(series);
+    fresh.on_start(RunStart{c.mesh, TimeGrid{0.0, 1e-3, 10}, 1, false, *c.fluid, nullptr});
     for (long n = 1; n <= 3; ++n) {
-      stepped.fluid->step(n * 1e-3, 1e-3);
-      fresh.on_step(*stepped.fluid, n);
+      StepRecord r;
+      r.step = n;
+      fresh.on_step(StepView{r, *c.fluid, nullptr});
     }
   }
-  SeriesRecorder resumed(series, c.pulse, "inlet", "outlet", 3);
-  EXPECT_THROW(resumed.on_step(*stepped.fluid, 5), InvalidInput);
+  SeriesWriter resumed(series);
+  resumed.on_start(RunStart{c.mesh, TimeGrid{0.0, 1e-3, 10}, 4, true, *c.fluid, nullptr});
+  StepRecord r;
+  r.step = 5;
+  EXPECT_THROW(resumed.on_step(StepView{r, *c.fluid, nullptr}), InvalidInput);
 }
 
 }  // namespace

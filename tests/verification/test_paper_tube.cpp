@@ -6,24 +6,20 @@
 #include <cmath>
 #include <cstdio>
 
-#include "engine/fluid/fluid_solver.hpp"
-#include "engine/fluid/pressure_pulse.hpp"
-#include "engine/mesh/structured_mesher.hpp"
-#include "engine/run/channel_flow.hpp"
-#include "engine/run/time_loop.hpp"
+#include "engine/run/run.hpp"
 
 using namespace engine;
 
 namespace {
 
-class Watch : public StepObserver {
+class Watch : public Observer {
  public:
-  void on_step(const FluidSolver& solver, long) override {
-    const auto& e = solver.energy();
-    max_energy = std::max(max_energy, e.kinetic_energy);
-    min_q = std::min(min_q, -e.boundary("inlet")->flow_rate);
-    max_q = std::max(max_q, -e.boundary("inlet")->flow_rate);
-    worst_residual = std::max(worst_residual, std::abs(e.residual()) / e.viscous_dissipation);
+  void on_step(const StepView& step) override {
+    const StepRecord& r = step.record;
+    max_energy = std::max(max_energy, r.E_k);
+    min_q = std::min(min_q, r.Q_in);
+    max_q = std::max(max_q, r.Q_in);
+    worst_residual = std::max(worst_residual, std::abs(r.P_num) / r.P_visc);
     ++steps;
   }
   double max_energy = 0, min_q = 1e300, max_q = -1e300, worst_residual = 0;
@@ -33,15 +29,11 @@ class Watch : public StepObserver {
 }  // namespace
 
 TEST(PaperTube, OneCycleRunsStablyAtDefaultStepOnDefaultMesh) {
-  ChannelMeshParams mp;  // defaults: [0, 6] x [0, 1], h = 1/32
-  const Mesh mesh = make_half_channel(mp);
-  ChannelBoundaryOptions bc;
-  bc.inlet_pressure = PaperPulse{};
-  FluidSolver solver(mesh, FluidParams{}, channel_boundaries(bc));
-  TimeGrid grid;
-  grid.steps = 800;
+  CaseInput input;  // defaults: [0, 6] x [0, 1], h = 1/32; no structure: the tube without valve
+  input.boundaries.inlet_pressure = PaperPulse{};
+  input.time.grid.steps = 800;
   Watch watch;
-  ASSERT_NO_THROW(run_time_loop(solver, grid, {&watch}));  // no NaN, no blow-up (Divergence)
+  ASSERT_NO_THROW(run(input, {&watch}));  // no NaN, no blow-up (Divergence)
   EXPECT_EQ(watch.steps, 800);
   std::printf("max E_k = %.4e erg/cm, Q in [%.3f, %.3f] cm^2/s, worst |P_num|/P_visc = %.2e\n", watch.max_energy,
               watch.min_q, watch.max_q, watch.worst_residual);

@@ -14,12 +14,11 @@
 #include <sstream>
 #include <thread>
 
-#include "engine/run/valve_run.hpp"
+#include "results/csv.hpp"
+#include "results/quantities.hpp"
 #include "study/case_runner.hpp"
-#include "study/csv_table.hpp"
 #include "study/json_io.hpp"
 #include "study/protocol.hpp"
-#include "study/quantities.hpp"
 #include "study/section_plan.hpp"
 #include "study/study_run.hpp"
 
@@ -98,7 +97,7 @@ TEST_F(StudyContract, RunsEveryCaseAndPassesTheGuard) {
   ASSERT_EQ(summary.at("cases").size(), 3u);
   for (const json& c : summary.at("cases")) {
     EXPECT_EQ(c.at("status"), "complete") << c.dump();
-    for (const QuantityInfo& q : kQuantities) EXPECT_TRUE(c.at("quantities").contains(std::string(q.key))) << q.key;
+    for (const results::QuantityInfo& q : results::kQuantities) EXPECT_TRUE(c.at("quantities").contains(std::string(q.key))) << q.key;
     EXPECT_TRUE(c.at("severity").contains("tpg"));
     EXPECT_TRUE(c.at("quality").contains("energy_residual_max"));
   }
@@ -112,7 +111,7 @@ TEST_F(StudyContract, RunsEveryCaseAndPassesTheGuard) {
 
 TEST_F(StudyContract, SummaryCsvHasTheDocumentedColumns) {
   std::vector<std::string> expected{"case", "grade", "status", "runtime_s"};
-  for (const QuantityInfo& q : kQuantities) expected.emplace_back(q.key);
+  for (const results::QuantityInfo& q : results::kQuantities) expected.emplace_back(q.key);
   for (const char* k : {"severity_tpg", "severity_eoa", "leakage_max", "energy_residual_max", "coupling_iterations_max",
                         "periodicity", "reason"})
     expected.emplace_back(k);
@@ -137,30 +136,38 @@ TEST_F(StudyContract, EveryCaseFileReadsBackAsDocumented) {
     EXPECT_GT(status.at("runtime_s").get<double>(), 0.0);
     EXPECT_FALSE(fs::exists(folder / "checkpoint.bin"));  // removed once complete
 
-    const CsvTable series = read_csv_table(folder / "series.csv");
-    std::vector<std::string> columns;
-    for (const auto& c : engine::ValveSeriesRecorder::columns()) columns.push_back(c.name);
+    const results::CsvTable series = results::read_csv(folder / "series.csv");
+    // The columns of docs/results.md "series.csv", in order.
+    const std::vector<std::string> columns{"step", "t", "p_in", "theta", "omega", "tip_y", "contact", "Q_in", "Q_out",
+                                           "Q_valve", "E_k", "E_s", "dEk_dt", "dEs_dt", "P_in", "P_out", "P_visc",
+                                           "P_valve", "D_time", "D_pstab", "D_supg", "D_backflow", "D_struct",
+                                           "P_clamp", "P_num", "leakage", "moment", "F_x", "F_y",
+                                           "coupling_iterations", "multiplier_condition"};
     EXPECT_EQ(series.names, columns);
     const bool steady = spec.config.time.mode == TimeMode::steady;
     EXPECT_EQ(series.rows(), steady ? 2u : 200u);
 
-    const CsvTable sections = read_csv_table(folder / "sections.csv");
+    const results::CsvTable sections = results::read_csv(folder / "sections.csv");
     EXPECT_EQ(sections.names, (std::vector<std::string>{"step", "t", "x", "Q", "p_mean", "u_max", "a_jet", "energy_flux"}));
     const SectionPlan plan = plan_sections(spec.config);
     // The last cycle: steps 100..200 (101 steps) of every section; the steady state twice.
     EXPECT_EQ(sections.rows(), plan.x.size() * (steady ? 2u : 101u));
     for (std::size_t k = 0; k < plan.x.size(); ++k) EXPECT_EQ(sections.column("x")[k], plan.x[k]);
 
-    const CsvTable axis = read_csv_table(folder / "axis.csv");
+    const results::CsvTable axis = results::read_csv(folder / "axis.csv");
     EXPECT_EQ(axis.names, (std::vector<std::string>{"step", "t", "x", "ux", "p", "p_total"}));
     EXPECT_GT(axis.rows(), 0u);
-    const CsvTable profiles = read_csv_table(folder / "profiles.csv");
+    const results::CsvTable profiles = results::read_csv(folder / "profiles.csv");
     EXPECT_EQ(profiles.names, (std::vector<std::string>{"x", "t", "y", "ux", "uy", "p"}));
-    EXPECT_EQ(profiles.column("y").front(), -profiles.column("y")[plan.samples - 1 + plan.samples - 1]);
+    // Three mirrored profiles of n points (2 n - 1 rows each), 4 samples per cell of h.
+    const std::size_t n = (profiles.rows() / 3 + 1) / 2;
+    EXPECT_EQ(profiles.rows(), 3 * (2 * n - 1));
+    EXPECT_EQ(static_cast<long>(n), std::lround(4.0 / spec.config.mesh.h) + 1);
+    EXPECT_EQ(profiles.column("y").front(), -profiles.column("y")[2 * (n - 1)]);
 
     const json indices = read_json_file(folder / "indices.json");
     EXPECT_EQ(indices.at("case"), spec.name);
-    for (const QuantityInfo& q : kQuantities) {
+    for (const results::QuantityInfo& q : results::kQuantities) {
       const json& entry = indices.at("quantities").at(std::string(q.key));
       EXPECT_EQ(entry.at("unit"), std::string(q.unit)) << q.key;
       EXPECT_TRUE(entry.contains("clinical") && entry.contains("minus") && entry.contains("plus")) << q.key;
@@ -208,12 +215,12 @@ TEST(StudyResume, AKilledCaseResumesFromItsCheckpointBitIdentically) {
   // severe: θ_block 88° (the stop is reached near step 70), checkpoints every 37 steps.
   const CaseSpec& spec = protocol.cases[1];
   const fs::path reference = fresh_folder("reference"), killed = fresh_folder("killed");
-  ASSERT_TRUE(run_case({spec.name, spec.grade, spec.config, spec.resolved, reference}).complete);
+  ASSERT_TRUE(run_case({spec, reference}).complete);
 
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    run_case({spec.name, spec.grade, spec.config, spec.resolved, killed});
+    run_case({spec, killed});
     _exit(0);
   }
   // Kill it as soon as the first checkpoint is there (step 37, a step that is not a fluid
@@ -229,7 +236,7 @@ TEST(StudyResume, AKilledCaseResumesFromItsCheckpointBitIdentically) {
   EXPECT_EQ(read_json_file(killed / "status.json").at("status"), "running");
   EXPECT_FALSE(fs::exists(killed / "series.csv"));  // only series.csv.partial: never trusted
 
-  const CaseOutcome resumed = run_case({spec.name, spec.grade, spec.config, spec.resolved, killed});
+  const CaseOutcome resumed = run_case({spec, killed});
   ASSERT_TRUE(resumed.complete) << resumed.reason;
   EXPECT_TRUE(resumed.resumed);
   for (const char* file : {"series.csv", "sections.csv", "axis.csv", "profiles.csv", "indices.json", "fields.pvd"})
@@ -245,7 +252,7 @@ TEST(StudyLimits, AWallTimeLimitFailsTheCaseWithItsReason) {
   const Protocol p = parse_protocol(protocol, "limits");
   const CaseSpec& spec = p.cases[0];
   const fs::path folder = fresh_folder("limit");
-  const CaseOutcome outcome = run_case({spec.name, spec.grade, spec.config, spec.resolved, folder});
+  const CaseOutcome outcome = run_case({spec, folder});
   EXPECT_FALSE(outcome.complete);
   EXPECT_NE(outcome.reason.find("limits.wall_time_s"), std::string::npos) << outcome.reason;
   const json status = read_json_file(folder / "status.json");

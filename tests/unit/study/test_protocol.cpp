@@ -140,7 +140,7 @@ TEST(ShippedProtocol, FixedLeafletStokes) {
     EXPECT_EQ(c.config.inlet.kind, study::InletKind::constant);
     EXPECT_DOUBLE_EQ(c.config.inlet.pressure, 500.0);
     EXPECT_DOUBLE_EQ(c.config.time.t_end, 0.0);
-    EXPECT_TRUE(c.config.output.snapshot_times.empty());
+    EXPECT_EQ(c.config.output.snapshot_times, std::vector<double>{0.0});  // the steady state
     EXPECT_DOUBLE_EQ(c.config.mesh.h, 1.0 / 32.0);
   }
   ASSERT_EQ(p.checks.size(), 2u);
@@ -169,7 +169,7 @@ TEST(ShippedProtocol, RoundTripOfEveryCase) {
 // ---- resolution, merge, sweep ------------------------------------------------------------------
 
 TEST(Resolve, EveryKeyPresent) {
-  const json j = study::to_json(study::CaseConfig{});
+  const json j = study::to_json(study::default_config());
   const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 6}, {"mesh", 4},     {"fluid", 6},   {"inlet", 8},
                                                        {"valve", 11},   {"coupling", 6}, {"time", 4},    {"sections", 5},
                                                        {"output", 2},   {"limits", 1}};
@@ -493,27 +493,28 @@ TEST(ProtocolErrors, NonFinite) {
 }
 
 TEST(ProtocolErrors, Geometry) {
-  EXPECT_ERROR(one_case({{"geometry", {{"length", 0}}}}), "cases[0].geometry.length = 0: must be positive");
-  EXPECT_ERROR(one_case({{"geometry", {{"height", -1}}}}), "cases[0].geometry.height = -1: must be positive");
+  EXPECT_ERROR(one_case({{"geometry", {{"length", 0}}}}), "cases[0].geometry.length = 0: must lie in (0, 1000]");
+  EXPECT_ERROR(one_case({{"geometry", {{"height", -1}}}}), "cases[0].geometry.height = -1: must lie in (0, 100]");
   EXPECT_ERROR(one_case({{"geometry", {{"sinus", true}, {"sinus_amplitude", 1}}}}),
                "cases[0].geometry.sinus_amplitude = 1: must lie in [0, 1)");
-  EXPECT_ERROR(one_case({{"geometry", {{"sinus", true}, {"sinus_start", 0}}}}), "cases[0].geometry.sinus_start = 0: must lie in (0, 6)");
+  EXPECT_ERROR(one_case({{"geometry", {{"sinus", true}, {"sinus_start", 0}}}}), "cases[0].geometry.sinus_start = 0: must be positive");
   EXPECT_ERROR(one_case({{"geometry", {{"sinus", true}, {"sinus_length", 4.5}}}}),
                "cases[0].geometry.sinus_length = 4.5: must lie in (0, 4]");
-  // sinus parameters are not used (nor checked) without the sinus
-  EXPECT_EQ(error_of(one_case({{"geometry", {{"sinus_amplitude", 1.5}}}})), "");
+  // every key's own range is checked, used or not; the rules between keys only where they apply
+  EXPECT_ERROR(one_case({{"geometry", {{"sinus_amplitude", 1.5}}}}), "cases[0].geometry.sinus_amplitude = 1.5: must lie in [0, 1)");
+  EXPECT_EQ(error_of(one_case({{"geometry", {{"sinus_start", 5.5}, {"sinus_length", 3}}}})), "");
 }
 
 TEST(ProtocolErrors, MeshAndFluid) {
   EXPECT_ERROR(one_case({{"mesh", {{"h", 0}}}}), "cases[0].mesh.h = 0: must lie in (0, 0.25]");
-  EXPECT_ERROR(one_case({{"mesh", {{"refinement", 0.5}}}}), "cases[0].mesh.refinement = 0.5: must be at least 1");
+  EXPECT_ERROR(one_case({{"mesh", {{"refinement", 0.5}}}}), "cases[0].mesh.refinement = 0.5: must lie in [1, 64]");
   EXPECT_ERROR(one_case({{"mesh", {{"refinement", 2}, {"refine_begin", 3}, {"refine_end", 3}}}}),
                "cases[0].mesh.refine_end = 3: must lie in (3, 6]");
   EXPECT_EQ(error_of(one_case({{"mesh", {{"refinement", 1}, {"refine_begin", 3}, {"refine_end", 1}}}})), "");
   EXPECT_ERROR(one_case({{"fluid", {{"rho", 0}}}}), "cases[0].fluid.rho = 0: must be positive");
   EXPECT_ERROR(one_case({{"fluid", {{"eta", -0.03}}}}), "cases[0].fluid.eta = -0.03: must be positive");
   EXPECT_ERROR(one_case({{"fluid", {{"pressure_stabilisation", -0.1}}}}),
-               "cases[0].fluid.pressure_stabilisation = -0.1: must be at least 0");
+               "cases[0].fluid.pressure_stabilisation = -0.1: must be positive");
   EXPECT_ERROR(one_case({{"fluid", {{"refactorisation_interval", 0}}}}),
                "cases[0].fluid.refactorisation_interval = 0: must be at least 1");
 }
@@ -561,11 +562,11 @@ TEST(ProtocolErrors, Valve) {
 }
 
 TEST(ProtocolErrors, CouplingAndTime) {
-  EXPECT_ERROR(one_case({{"coupling", {{"relaxation", 0}}}}), "cases[0].coupling.relaxation = 0: must lie in (0, 1]");
-  EXPECT_ERROR(one_case({{"coupling", {{"relaxation", 1.5}}}}), "cases[0].coupling.relaxation = 1.5: must lie in (0, 1]");
-  EXPECT_ERROR(one_case({{"coupling", {{"tolerance", 0}}}}), "cases[0].coupling.tolerance = 0: must be positive");
+  EXPECT_ERROR(one_case({{"coupling", {{"relaxation", 0}}}}), "cases[0].coupling.relaxation = 0: must lie in [0.05, 1]");
+  EXPECT_ERROR(one_case({{"coupling", {{"relaxation", 1.5}}}}), "cases[0].coupling.relaxation = 1.5: must lie in [0.05, 1]");
+  EXPECT_ERROR(one_case({{"coupling", {{"tolerance", 0}}}}), "cases[0].coupling.tolerance = 0: must lie in (0, 1)");
   EXPECT_ERROR(one_case({{"coupling", {{"absolute_tolerance", -1e-8}}}}), "cases[0].coupling.absolute_tolerance = -1e-08: must be positive");
-  EXPECT_ERROR(one_case({{"coupling", {{"max_iterations", 0}}}}), "cases[0].coupling.max_iterations = 0: must be at least 1");
+  EXPECT_ERROR(one_case({{"coupling", {{"max_iterations", 0}}}}), "cases[0].coupling.max_iterations = 0: must lie in [1, 10000]");
   EXPECT_ERROR(one_case({{"coupling", {{"acceleration", "anderson"}}}}),
                "cases[0].coupling.acceleration = \"anderson\": must be one of \"aitken\", \"constant\"");
   EXPECT_ERROR(one_case({{"time", {{"dt", 0.2}}}}), "cases[0].time.dt = 0.2: must lie in (0, 0.1]");
@@ -608,7 +609,7 @@ TEST(ProtocolErrors, SectionsOutputLimits) {
   EXPECT_EQ(error_of(one_case({{"sections", {{"samples", 3}}}})), "");
   EXPECT_ERROR(one_case({{"output", {{"snapshot_times", {1.0, 5.0}}}}}),
                "cases[0].output.snapshot_times[1] = 5.0: must lie in [0, time.t_end] = [0, 4]");
-  EXPECT_ERROR(one_case({{"output", {{"snapshot_times", {-1.0}}}}}), "cases[0].output.snapshot_times[0] = -1.0: must lie in [0");
+  EXPECT_ERROR(one_case({{"output", {{"snapshot_times", {-1.0}}}}}), "cases[0].output.snapshot_times[0] = -1.0: must be at least 0");
   EXPECT_ERROR(one_case({{"output", {{"snapshot_times", {2.0, 1.0}}}}}),
                "cases[0].output.snapshot_times[1] = 1.0: must be greater than the previous time (2)");
   EXPECT_ERROR(one_case({{"output", {{"checkpoint_every", -1}}}}), "cases[0].output.checkpoint_every = -1: must be at least 0");

@@ -1,12 +1,11 @@
 #pragma once
 // The per-case quantity keys of docs/results.md (indices.json "quantities", summary.json/csv), in
-// report order, with their units and a short label. The one list: the study writes these keys
-// (study/quantities.hpp re-exports it); the reports include no study code. Units in the files
-// take precedence.
+// report order, with their units and a short label. The one list: the study writes these keys,
+// the protocol's checks name them and the reports read them. Units in the files take precedence.
 #include <array>
 #include <string_view>
 
-namespace reports {
+namespace results {
 
 struct QuantityInfo {
   std::string_view key;
@@ -51,4 +50,4 @@ inline const QuantityInfo* find_quantity(std::string_view key) {
   return nullptr;
 }
 
-}  // namespace reports
+}  // namespace results

@@ -1,0 +1,436 @@
+#include "study/schema.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "results/quantities.hpp"
+
+namespace study {
+
+using nlohmann::json;
+
+namespace {
+
+std::string shortest(double v) {
+  char buffer[64];
+  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
+  return std::string(buffer, r.ptr);
+}
+
+// ---- binders: one table row from a member pointer ----------------------------------------------
+
+struct Row {
+  std::string path;
+  json default_value;
+  std::string range;  // interval notation
+  std::string unit;
+  std::string doc;
+  std::string rule = {};
+  std::string derived = {};
+};
+
+Parameter make(const Row& row, ValueType type) {
+  Parameter p;
+  p.path = row.path;
+  const auto dot = row.path.find('.');
+  p.section = row.path.substr(0, dot);
+  p.key = row.path.substr(dot + 1);
+  p.type = type;
+  p.default_value = row.default_value;
+  p.derived = row.derived;
+  p.range = Interval::parse(row.range);
+  p.unit = row.unit;
+  p.rule = row.rule;
+  p.doc = row.doc;
+  return p;
+}
+
+template <class S, class T>
+Parameter number(S CaseConfig::*section, T S::*member, const Row& row) {
+  Parameter p = make(row, ValueType::number);
+  p.get = [section, member](const CaseConfig& c) { return json(c.*section.*member); };
+  p.set = [section, member](CaseConfig& c, const json& v) { c.*section.*member = v.get<double>(); };
+  return p;
+}
+
+template <class S, class T>
+Parameter integer(S CaseConfig::*section, T S::*member, const Row& row, double max_integer = 2147483647.0) {
+  Parameter p = make(row, ValueType::integer);
+  p.max_integer = max_integer;
+  p.get = [section, member](const CaseConfig& c) { return json(c.*section.*member); };
+  p.set = [section, member](CaseConfig& c, const json& v) { c.*section.*member = static_cast<T>(v.get<double>()); };
+  return p;
+}
+
+template <class S>
+Parameter boolean(S CaseConfig::*section, bool S::*member, const Row& row) {
+  Parameter p = make(row, ValueType::boolean);
+  p.get = [section, member](const CaseConfig& c) { return json(c.*section.*member); };
+  p.set = [section, member](CaseConfig& c, const json& v) { c.*section.*member = v.get<bool>(); };
+  return p;
+}
+
+template <class S, class E>
+Parameter choice(S CaseConfig::*section, E S::*member, std::vector<std::pair<std::string, E>> names, const Row& row) {
+  Parameter p = make(row, ValueType::choice);
+  for (const auto& n : names) p.options.push_back(n.first);
+  p.get = [section, member, names](const CaseConfig& c) {
+    for (const auto& [name, value] : names)
+      if (value == c.*section.*member) return json(name);
+    throw std::logic_error("a choice without a name");
+  };
+  p.set = [section, member, names](CaseConfig& c, const json& v) {
+    for (const auto& [name, value] : names)
+      if (name == v.get<std::string>()) c.*section.*member = value;
+  };
+  return p;
+}
+
+template <class S>
+Parameter number_or_null(S CaseConfig::*section, std::optional<double> S::*member, const Row& row) {
+  Parameter p = make(row, ValueType::number_or_null);
+  p.get = [section, member](const CaseConfig& c) {
+    const auto& v = c.*section.*member;
+    return v ? json(*v) : json(nullptr);
+  };
+  p.set = [section, member](CaseConfig& c, const json& v) {
+    c.*section.*member = v.is_null() ? std::nullopt : std::optional<double>(v.get<double>());
+  };
+  return p;
+}
+
+template <class S>
+Parameter numbers(S CaseConfig::*section, std::vector<double> S::*member, const Row& row) {
+  Parameter p = make(row, ValueType::number_array);
+  p.get = [section, member](const CaseConfig& c) { return json(c.*section.*member); };
+  p.set = [section, member](CaseConfig& c, const json& v) { c.*section.*member = v.get<std::vector<double>>(); };
+  return p;
+}
+
+using C = CaseConfig;
+
+std::vector<Parameter> build_schema() {
+  return {
+      // geometry
+      number(&C::geometry, &GeometryConfig::length,
+             {"geometry.length", 6.0, "(0, 1000]", "cm", "channel length (inlet x = 0, outlet x = length)"}),
+      number(&C::geometry, &GeometryConfig::height,
+             {"geometry.height", 1.0, "(0, 100]", "cm", "half-channel height (axis y = 0, wall y = height)"}),
+      boolean(&C::geometry, &GeometryConfig::sinus,
+              {"geometry.sinus", false, "", "", "the aortic-sinus bulge of Test 2 (SPEC §5): wall y = height (1 + a sin²(π (x − x_s)/ℓ_s)) on [x_s, x_s + ℓ_s]"}),
+      number(&C::geometry, &GeometryConfig::sinus_start,
+             {"geometry.sinus_start", 2.0, "(0, inf)", "cm", "x_s, where the sinus starts", "< geometry.length"}),
+      number(&C::geometry, &GeometryConfig::sinus_length,
+             {"geometry.sinus_length", 1.6, "(0, inf)", "cm", "ℓ_s, the sinus length", "sinus_start + sinus_length ≤ geometry.length"}),
+      number(&C::geometry, &GeometryConfig::sinus_amplitude,
+             {"geometry.sinus_amplitude", 0.35, "[0, 1)", "1", "a, the sinus bulge relative to the height"}),
+      // mesh
+      number(&C::mesh, &MeshConfig::h, {"mesh.h", 1.0 / 32.0, "(0, 0.25]", "cm", "nominal cell size"}),
+      number(&C::mesh, &MeshConfig::refinement,
+             {"mesh.refinement", 1.0, "[1, 64]", "1", "cells of h / refinement on [refine_begin, refine_end]"}),
+      number(&C::mesh, &MeshConfig::refine_begin,
+             {"mesh.refine_begin", 0.0, "[0, inf)", "cm", "start of the refined region", "< geometry.length when refinement > 1"}),
+      number(&C::mesh, &MeshConfig::refine_end,
+             {"mesh.refine_end", 0.0, "[0, inf)", "cm", "end of the refined region", "in (refine_begin, geometry.length] when refinement > 1"}),
+      // fluid
+      number(&C::fluid, &FluidConfig::rho, {"fluid.rho", 1.0, "(0, inf)", "g/cm^3", "density"}),
+      number(&C::fluid, &FluidConfig::eta, {"fluid.eta", 0.03, "(0, inf)", "P", "dynamic viscosity"}),
+      boolean(&C::fluid, &FluidConfig::convection,
+              {"fluid.convection", true, "", "", "Navier–Stokes (true) or Stokes (false)", "false for time.mode steady"}),
+      boolean(&C::fluid, &FluidConfig::supg, {"fluid.supg", true, "", "", "SUPG stabilisation of the convection"}),
+      number(&C::fluid, &FluidConfig::pressure_stabilisation,
+             {"fluid.pressure_stabilisation", 0.01, "(0, inf)", "1",
+              "Brezzi–Pitkäranta α (P1/P1 needs it: without it the matrix is singular)"}),
+      integer(&C::fluid, &FluidConfig::refactorisation_interval,
+              {"fluid.refactorisation_interval", 10, "[1, inf)", "steps", "LU factorisation every k steps, GMRES on it in between"}),
+      // inlet
+      choice(&C::inlet, &InletConfig::kind, {{"paper_pulse", InletKind::paper_pulse}, {"constant", InletKind::constant}},
+             {"inlet.kind", "paper_pulse", "", "", "the paper's periodic pulse (SPEC §1, period t4) or a constant pressure"}),
+      number(&C::inlet, &InletConfig::p0, {"inlet.p0", 500.0, "", "dyn/cm^2", "pulse amplitude"}),
+      number(&C::inlet, &InletConfig::t1, {"inlet.t1", 0.3, "(0, inf)", "s", "end of the +p0 plateau"}),
+      number(&C::inlet, &InletConfig::t2, {"inlet.t2", 0.4, "(0, inf)", "s", "start of the −p0 plateau", "> t1"}),
+      number(&C::inlet, &InletConfig::t3, {"inlet.t3", 0.7, "(0, inf)", "s", "end of the −p0 plateau", "≥ t2"}),
+      number(&C::inlet, &InletConfig::t4, {"inlet.t4", 0.8, "(0, inf)", "s", "the period", "> t3"}),
+      number(&C::inlet, &InletConfig::pressure, {"inlet.pressure", 500.0, "", "dyn/cm^2", "constant inlet pressure (kind constant)"}),
+      number(&C::inlet, &InletConfig::outlet_pressure, {"inlet.outlet_pressure", 0.0, "", "dyn/cm^2", "outlet pressure"}),
+      // valve
+      choice(&C::valve, &ValveConfig::mode,
+             {{"none", ValveMode::none}, {"free", ValveMode::free}, {"fixed", ValveMode::fixed}, {"prescribed", ValveMode::prescribed}},
+             {"valve.mode", "free", "", "", "none (channel without valve), free (J ω̇ = M with the stops), fixed, prescribed θ(t)",
+              "fixed or none for time.mode steady"}),
+      number(&C::valve, &ValveConfig::hinge_x,
+             {"valve.hinge_x", 2.0, "(0, inf)", "cm", "hinge abscissa", "< geometry.length"}),
+      number(&C::valve, &ValveConfig::hinge_y,
+             {"valve.hinge_y", 1.0, "(0, inf)", "cm", "hinge ordinate: the hinge is on the wall", "= the wall height at hinge_x",
+              "the wall height at hinge_x"}),
+      number(&C::valve, &ValveConfig::length,
+             {"valve.length", 0.8, "(0, inf)", "cm", "leaflet length L", "< geometry.height; < hinge_y"}),
+      number(&C::valve, &ValveConfig::inertia, {"valve.inertia", 0.51, "(0, inf)", "g cm^2/cm", "moment of inertia J about the hinge"}),
+      number(&C::valve, &ValveConfig::block_deg, {"valve.block_deg", 45.0, "(0, 90)", "deg", "the opening stop θ_block"}),
+      number(&C::valve, &ValveConfig::max_deg, {"valve.max_deg", 90.0, "(0, 90]", "deg", "the closing stop", "> block_deg"}),
+      number(&C::valve, &ValveConfig::theta0_deg,
+             {"valve.theta0_deg", 90.0, "(0, 90]", "deg", "initial angle", "in [block_deg, max_deg]"}),
+      number(&C::valve, &ValveConfig::fixed_deg, {"valve.fixed_deg", 90.0, "(0, 90]", "deg", "angle of a fixed leaflet"}),
+      numbers(&C::valve, &ValveConfig::prescribed_times,
+              {"valve.prescribed_times", json::array(), "[0, inf)", "s", "θ(t) table times (periodic with the last)",
+               "mode prescribed: ≥ 2 values, from 0, increasing"}),
+      numbers(&C::valve, &ValveConfig::prescribed_deg,
+              {"valve.prescribed_deg", json::array(), "(0, 90]", "deg", "θ(t) table angles", "as many as prescribed_times"}),
+      // coupling
+      choice(&C::coupling, &CouplingConfig::scheme,
+             {{"implicit", CouplingSchemeKind::implicit}, {"geometry_explicit", CouplingSchemeKind::geometry_explicit}},
+             {"coupling.scheme", "implicit", "", "", "fixed point on ω, or the surface placed once per step (exact scalar solve)"}),
+      choice(&C::coupling, &CouplingConfig::acceleration,
+             {{"aitken", AccelerationKind::aitken}, {"constant", AccelerationKind::constant}},
+             {"coupling.acceleration", "aitken", "", "", "Aitken's dynamic relaxation or a constant one"}),
+      number(&C::coupling, &CouplingConfig::relaxation,
+             {"coupling.relaxation", 0.5, "[0.05, 1]", "1", "initial (Aitken) or fixed (constant) relaxation"}),
+      number(&C::coupling, &CouplingConfig::tolerance, {"coupling.tolerance", 1e-6, "(0, 1)", "1", "relative fixed-point tolerance on ω"}),
+      number(&C::coupling, &CouplingConfig::absolute_tolerance,
+             {"coupling.absolute_tolerance", 1e-8, "(0, inf)", "rad/s", "absolute fixed-point tolerance on ω"}),
+      integer(&C::coupling, &CouplingConfig::max_iterations,
+              {"coupling.max_iterations", 50, "[1, 10000]", "1", "coupling iterations per step before the case fails"}),
+      // time
+      choice(&C::time, &TimeConfig::mode, {{"transient", TimeMode::transient}, {"steady", TimeMode::steady}},
+             {"time.mode", "transient", "", "", "time stepping, or one steady Stokes solve",
+              "steady: fluid.convection false, valve.mode fixed or none, inlet.kind constant"}),
+      number(&C::time, &TimeConfig::dt, {"time.dt", 1e-3, "(0, 0.1]", "s", "time step"}),
+      integer(&C::time, &TimeConfig::cycles, {"time.cycles", 5, "[1, inf)", "1", "simulated periods of the pulse"}),
+      number(&C::time, &TimeConfig::t_end,
+             {"time.t_end", 0.0, "[0, inf)", "s", "end time", "paper pulse: = cycles × t4 when given; constant inlet: required, > 0; steady: 0",
+              "cycles × inlet.t4 (paper pulse), 0 (steady)"}),
+      // sections
+      number(&C::sections, &SectionsConfig::ventricle_x,
+             {"sections.ventricle_x", 1.0, "(0, inf)", "cm", "the ventricle section V", "< valve.hinge_x"}),
+      number(&C::sections, &SectionsConfig::aorta_x,
+             {"sections.aorta_x", 5.0, "(0, inf)", "cm", "the aorta section A", "in (hinge_x + valve.length, geometry.length)"}),
+      number_or_null(&C::sections, &SectionsConfig::doppler_x,
+                     {"sections.doppler_x", nullptr, "(0, inf)", "cm", "Doppler sample volume; null: at the vena contracta",
+                      "< geometry.length"}),
+      number(&C::sections, &SectionsConfig::spacing,
+             {"sections.spacing", 0.05, "(0, 1]", "cm", "spacing of the vena-contracta candidate sections"}),
+      integer(&C::sections, &SectionsConfig::samples,
+              {"sections.samples", 0, "[0, 100000]", "1", "points per section profile; 0: 4 per cell", "0 or ≥ 3"}),
+      // output
+      numbers(&C::output, &OutputConfig::snapshot_times,
+              {"output.snapshot_times", json::array(), "[0, inf)", "s", "fields (and leaflet) written at the nearest steps",
+               "≤ time.t_end, increasing",
+               "paper pulse: peak opening, closed valve and end of the last cycle; constant: t_end; steady: 0"}),
+      integer(&C::output, &OutputConfig::checkpoint_every,
+              {"output.checkpoint_every", 200, "[0, inf)", "steps", "steps between checkpoints (0: none)"}, 1e15),
+      // limits
+      number(&C::limits, &LimitsConfig::wall_time_s,
+             {"limits.wall_time_s", 3600.0, "(0, inf)", "s", "a case running longer fails with this reason"}),
+  };
+}
+
+}  // namespace
+
+Interval Interval::parse(std::string_view notation) {
+  Interval i;
+  if (notation.empty()) return i;
+  i.text = std::string(notation);
+  const auto comma = notation.find(',');
+  const auto bad = [&] { throw std::logic_error("schema: bad interval \"" + std::string(notation) + "\""); };
+  if (notation.size() < 5 || comma == std::string_view::npos) bad();
+  i.lower_open = notation.front() == '(';
+  i.upper_open = notation.back() == ')';
+  const auto bound = [&](std::string_view text) {
+    while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
+    if (text == "inf") return std::numeric_limits<double>::infinity();
+    if (text == "-inf") return -std::numeric_limits<double>::infinity();
+    double v = 0;
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (r.ec != std::errc() || r.ptr != text.data() + text.size()) bad();
+    return v;
+  };
+  i.lower = bound(notation.substr(1, comma - 1));
+  i.upper = bound(notation.substr(comma + 1, notation.size() - comma - 2));
+  return i;
+}
+
+bool Interval::contains(double x) const {
+  return (lower_open ? x > lower : x >= lower) && (upper_open ? x < upper : x <= upper);
+}
+
+std::string Interval::requirement() const {
+  const bool unbounded_above = std::isinf(upper);
+  if (unbounded_above && lower == 0 && lower_open) return "must be positive";
+  if (unbounded_above && !lower_open) return "must be at least " + shortest(lower);
+  const auto side = [](double v) { return std::isinf(v) ? std::string(v > 0 ? "inf" : "-inf") : shortest(v); };
+  return std::string("must lie in ") + (lower_open ? "(" : "[") + side(lower) + ", " + side(upper) +
+         (upper_open ? ")" : "]");
+}
+
+std::string Parameter::type_name() const {
+  switch (type) {
+    case ValueType::number: return "number";
+    case ValueType::integer: return "integer";
+    case ValueType::boolean: return "boolean";
+    case ValueType::choice: return "string";
+    case ValueType::number_or_null: return "number or null";
+    case ValueType::number_array: return "array of numbers";
+  }
+  return "?";
+}
+
+const std::vector<Parameter>& schema() {
+  static const std::vector<Parameter> table = build_schema();
+  return table;
+}
+
+const Parameter* find_parameter(std::string_view path) {
+  for (const auto& p : schema())
+    if (p.path == path) return &p;
+  return nullptr;
+}
+
+const std::vector<std::string>& section_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& p : schema())
+      if (n.empty() || n.back() != p.section) n.push_back(p.section);
+    return n;
+  }();
+  return names;
+}
+
+std::vector<std::string> keys_of(std::string_view section) {
+  std::vector<std::string> keys;
+  for (const auto& p : schema())
+    if (p.section == section) keys.push_back(p.key);
+  return keys;
+}
+
+CaseConfig default_config() {
+  CaseConfig c;
+  for (const auto& p : schema()) p.set(c, p.default_value);
+  return c;
+}
+
+namespace {
+
+// The JSON Schema of one key's value.
+json value_schema(const Parameter& p) {
+  json number = {{"type", "number"}};
+  if (std::isfinite(p.range.lower)) number[p.range.lower_open ? "exclusiveMinimum" : "minimum"] = p.range.lower;
+  if (std::isfinite(p.range.upper)) number[p.range.upper_open ? "exclusiveMaximum" : "maximum"] = p.range.upper;
+  json v;
+  switch (p.type) {
+    case ValueType::number: v = number; break;
+    case ValueType::integer:
+      v = number;
+      v["type"] = "integer";
+      break;
+    case ValueType::boolean: v = {{"type", "boolean"}}; break;
+    case ValueType::choice: v = {{"enum", p.options}}; break;
+    case ValueType::number_or_null:
+      v = number;
+      v["type"] = json::array({"number", "null"});
+      break;
+    case ValueType::number_array: v = {{"type", "array"}, {"items", number}}; break;
+  }
+  std::string description = p.doc;
+  if (!p.unit.empty() && p.unit != "1") description += " [" + p.unit + "]";
+  if (!p.rule.empty()) description += "; " + p.rule;
+  if (!p.derived.empty()) description += "; default derived: " + p.derived;
+  v["description"] = description;
+  if (p.derived.empty()) v["default"] = p.default_value;
+  return v;
+}
+
+json configuration_defs() {
+  json defs = json::object();
+  json sections = json::object();
+  for (const auto& section : section_names()) {
+    json keys = json::object();
+    for (const auto& p : schema())
+      if (p.section == section) keys[p.key] = value_schema(p);
+    defs[section] = {{"type", "object"}, {"additionalProperties", false}, {"properties", keys}};
+    sections[section] = {{"$ref", "#/$defs/" + section}};
+  }
+  defs["configuration"] = {{"type", "object"}, {"additionalProperties", false}, {"properties", sections}};
+  return defs;
+}
+
+const char* const kNamePattern = "^[A-Za-z0-9][A-Za-z0-9_.-]*$";
+
+std::string markdown_value(const json& v) {
+  if (v.is_number()) return shortest(v.get<double>());
+  if (v.is_string()) return "`\"" + v.get<std::string>() + "\"`";
+  return "`" + v.dump() + "`";
+}
+
+}  // namespace
+
+nlohmann::json protocol_json_schema() {
+  json defs = configuration_defs();
+  json case_properties = {{"name", {{"type", "string"}, {"pattern", kNamePattern}, {"maxLength", 64}}},
+                          {"grade", {{"type", "number"}, {"description", "stenosis grade (larger = stronger)"}}}};
+  for (const auto& section : section_names()) case_properties[section] = {{"$ref", "#/$defs/" + section}};
+  std::vector<std::string> sweepable, quantities;
+  for (const auto& p : schema())
+    if (p.sweepable()) sweepable.push_back(p.path);
+  for (const auto& q : results::kQuantities) quantities.emplace_back(q.key);
+  return {
+      {"$schema", "https://json-schema.org/draft/2020-12/schema"},
+      {"title", "Aortic valve stenosis study protocol (docs/protocols.md)"},
+      {"type", "object"},
+      {"additionalProperties", false},
+      {"properties",
+       {{"schema_version", {{"const", 1}}},
+        {"name", {{"type", "string"}, {"pattern", kNamePattern}, {"maxLength", 64}}},
+        {"description", {{"type", "string"}}},
+        {"base", {{"$ref", "#/$defs/configuration"}}},
+        {"cases",
+         {{"type", "array"},
+          {"minItems", 1},
+          {"items", {{"type", "object"}, {"required", {"name"}}, {"additionalProperties", false}, {"properties", case_properties}}}}},
+        {"sweep",
+         {{"type", "object"},
+          {"required", {"parameters"}},
+          {"additionalProperties", false},
+          {"properties",
+           {{"parameters",
+             {{"type", "object"},
+              {"minProperties", 1},
+              {"propertyNames", {{"enum", sweepable}}},
+              {"additionalProperties", {{"type", "array"}, {"minItems", 1}}}}},
+            {"grade", {{"enum", sweepable}}},
+            {"name", {{"type", "string"}, {"pattern", kNamePattern}, {"maxLength", 64}}}}}}},
+        {"checks",
+         {{"type", "array"},
+          {"items",
+           {{"type", "object"},
+            {"required", {"quantity", "expected"}},
+            {"additionalProperties", false},
+            {"properties",
+             {{"quantity", {{"enum", quantities}}},
+              {"expected", {{"enum", {"increasing", "decreasing"}}}},
+              {"cases", {{"type", "array"}, {"minItems", 2}, {"items", {{"type", "string"}}}}},
+              {"tie_tolerance", {{"type", "number"}, {"minimum", 0}, {"exclusiveMaximum", 1}}}}}}}}}}},
+      {"$defs", defs}};
+}
+
+std::string markdown_key_tables() {
+  std::string out;
+  for (const auto& section : section_names()) {
+    out += "### `" + section + "`\n\n| key | type | unit | default | allowed | meaning |\n|---|---|---|---|---|---|\n";
+    for (const auto& p : schema()) {
+      if (p.section != section) continue;
+      std::string allowed = p.range.text;
+      if (p.type == ValueType::choice)
+        for (const auto& o : p.options) allowed += (allowed.empty() ? "" : ", ") + markdown_value(o);
+      if (!p.rule.empty()) allowed += (allowed.empty() ? "" : "; ") + p.rule;
+      const std::string fallback = p.derived.empty() ? markdown_value(p.default_value) : "derived: " + p.derived;
+      out += "| `" + p.key + "` | " + p.type_name() + " | " + p.unit + " | " + fallback + " | " + allowed + " | " +
+             p.doc + " |\n";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace study
