@@ -4,8 +4,6 @@
 #include <cmath>
 #include <utility>
 
-#include "engine/fluid/pressure_pulse.hpp"
-
 namespace study {
 
 namespace {

@@ -75,3 +75,30 @@ TEST(StudyCli, ATypoAnUnreadableFileAndABadNameAreInvalidInput) {
   r = run("--jobs 0 x.json");
   EXPECT_EQ(r.code, 2);
 }
+
+// `study schema` prints the JSON Schema document (valid JSON naming every section), `--markdown`
+// the docs' key tables.
+TEST(StudyCli, SchemaPrintsTheJsonSchemaAndTheKeyTables) {
+  const Result schema = run("schema");
+  EXPECT_EQ(schema.code, 0);
+  EXPECT_NE(schema.output.find("\"$schema\": \"https://json-schema.org/draft/2020-12/schema\""), std::string::npos);
+  for (const char* section : {"geometry", "mesh", "fluid", "inlet", "valve", "coupling", "time", "sections", "output",
+                              "limits"})
+    EXPECT_NE(schema.output.find("\"#/$defs/" + std::string(section) + "\""), std::string::npos) << section;
+  const Result tables = run("schema --markdown");
+  EXPECT_EQ(tables.code, 0);
+  EXPECT_NE(tables.output.find("| `block_deg` | number | deg | 45 | (0, 90) |"), std::string::npos) << tables.output;
+}
+
+// An engine refusal found when the protocol is read names the protocol path: the relaxation
+// below Aitken's smallest step, a hinge off the wall.
+TEST(StudyCli, ValuesTheEngineWouldRefuseAreRefusedBeforeAnythingRuns) {
+  const fs::path relaxation = write_protocol("relaxation", R"({"base": {"coupling": {"relaxation": 1e-300}}})");
+  Result r = run(relaxation.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("base.coupling.relaxation = 1e-300"), std::string::npos) << r.output;
+  const fs::path hinge = write_protocol("hinge", R"({"base": {"valve": {"hinge_y": 0.95}}})");
+  r = run(hinge.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("base.valve.hinge_y = 0.95: must equal the wall height"), std::string::npos) << r.output;
+}
