@@ -3,9 +3,9 @@ project(aortic_valve_study VERSION 0.1.0 LANGUAGES CXX)
 
 # Clinical-index validation harness for aortic valve stenosis.
 # One folder = one component = one target; dependencies run one way:
-#   results <- nothing (the results contract: records, columns, CSV, atomic files, status)
-#   engine <- results, Eigen, SuiteSparse      indices <- nothing
-#   reports <- results, indices, OpenCV, json  study <- engine, indices, reports, json
+#   contract <- nothing (the results contract: records, columns, CSV, atomic files, status)
+#   engine <- contract, Eigen, SuiteSparse      indices <- nothing
+#   reports <- contract, indices, OpenCV, json  study <- engine, indices, reports, json
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -28,7 +28,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SuiteSparseUMFPACK REQUIRED)
 
-add_subdirectory(results)
+add_subdirectory(contract)
 add_subdirectory(engine)
 add_subdirectory(indices)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reports/CMakeLists.txt)

@@ -11,9 +11,9 @@
 #include "reports/error.hpp"
 #include "reports/plot.hpp"
 #include "reports/snapshot.hpp"
-#include "results/atomic_file.hpp"
-#include "results/quantities.hpp"
-#include "results/records.hpp"
+#include "contract/atomic_file.hpp"
+#include "contract/quantities.hpp"
+#include "contract/records.hpp"
 
 namespace reports {
 
@@ -31,15 +31,15 @@ std::string unit_text(std::string u) {  // plain-text units for images
 
 std::string fmt(double v, int digits = 3) { return format_number(v, digits); }
 
-using results::AxisRecord;
-using results::ProfileRecord;
-using results::SectionRecord;
-using results::StepRecord;
+using contract::AxisRecord;
+using contract::ProfileRecord;
+using contract::SectionRecord;
+using contract::StepRecord;
 
 // A column of the case's series.csv, by StepRecord member; null when the file lacks it.
 template <class T>
 const std::vector<double>* column_or_null(const CaseData& c, T StepRecord::*member) {
-  const std::string_view name = results::column_of(member);
+  const std::string_view name = contract::column_of(member);
   if (!c.series || !c.series->has(name)) return nullptr;
   return &c.series->column(name);
 }
@@ -48,7 +48,7 @@ const std::vector<double>* column_or_null(const CaseData& c, T StepRecord::*memb
 template <class Record, class T>
 std::vector<std::size_t> rows_where(const CsvTable& t, T Record::*member, double value, double tol) {
   std::vector<std::size_t> out;
-  const auto& col = results::column(t, member);
+  const auto& col = contract::column(t, member);
   for (std::size_t i = 0; i < col.size(); ++i)
     if (std::abs(col[i] - value) <= tol) out.push_back(i);
   return out;
@@ -71,7 +71,7 @@ Image ImageSink::save(const cv::Mat& image, const std::string& name, std::string
   std::vector<unsigned char> png;
   if (!cv::imencode(".png", image, png, {cv::IMWRITE_PNG_COMPRESSION, 3}))
     throw ReportError("cannot encode " + name + ".png");
-  results::write_file_atomically(dir_ / "img" / (name + ".png"),
+  contract::write_file_atomically(dir_ / "img" / (name + ".png"),
                         std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
   ++count_;
   written_.push_back(name + ".png");
@@ -123,7 +123,7 @@ double spearman(const std::vector<double>& a, const std::vector<double>& b) {
 
 double figure6_time(const CaseData& c) {
   if (!c.axis || c.axis->rows() == 0) return std::nan("");
-  const auto& t = results::column(*c.axis, &AxisRecord::t);
+  const auto& t = contract::column(*c.axis, &AxisRecord::t);
   for (double v : t)
     if (std::abs(v - 2.67) <= 1e-6) return v;
   return t.front();
@@ -156,7 +156,7 @@ std::vector<Image> figure5(const StudyData& study, const CaseStyles& styles, Ima
       const auto* y = column_or_null(c, p.column);
       const auto* t = column_or_null(c, &StepRecord::t);
       if (!y || !t)
-        throw ReportError((c.dir / "series.csv").string() + ": no column '" + std::string(results::column_of(p.column)) +
+        throw ReportError((c.dir / "series.csv").string() + ": no column '" + std::string(contract::column_of(p.column)) +
                           "' or 't'");
       const std::size_t i = styles.index(c);
       spec.series.push_back({CaseStyles::label(c), *t, *y, palette(i), line_style(i), Marker::none, 3, {}});
@@ -177,11 +177,11 @@ Image figure6(const std::vector<const CaseData*>& cases, const CaseStyles& style
     const double t = figure6_time(*c);
     times.insert(t);
     const auto rows = rows_where(*c->axis, &AxisRecord::t, t, 1e-12 * std::max(1.0, std::abs(t)));
-    const auto x = pick(results::column(*c->axis, &AxisRecord::x), rows);
+    const auto x = pick(contract::column(*c->axis, &AxisRecord::x), rows);
     const cv::Scalar color = styles.color(*c);
     const std::string who = cases.size() > 1 ? c->name + ": " : "";
-    spec.series.push_back({who + "static p", x, pick(results::column(*c->axis, &AxisRecord::p), rows), color, LineStyle::solid, Marker::none, 3, {}});
-    spec.series.push_back({who + "total p + ρ/2|u|²", x, pick(results::column(*c->axis, &AxisRecord::p_total), rows), color, LineStyle::dashed,
+    spec.series.push_back({who + "static p", x, pick(contract::column(*c->axis, &AxisRecord::p), rows), color, LineStyle::solid, Marker::none, 3, {}});
+    spec.series.push_back({who + "total p + ρ/2|u|²", x, pick(contract::column(*c->axis, &AxisRecord::p_total), rows), color, LineStyle::dashed,
                            Marker::none, 3, {}});
     const double vc = section(*c, "vena_contracta_x");
     if (std::isfinite(vc)) spec.vlines.push_back({vc, who + "vena contracta", color, LineStyle::dotted});
@@ -213,7 +213,7 @@ std::vector<Image> index_vs_truth(const StudyData& study, const CaseStyles& styl
   for (const CaseData* c : cases) truth.push_back(c->value("el_true"));
   const Json* rankings = study.summary.contains("rankings") && study.summary["rankings"].is_array()
                              ? &study.summary["rankings"] : nullptr;
-  for (const auto& q : results::kQuantities) {
+  for (const auto& q : contract::kQuantities) {
     const std::string key(q.key);
     if (key == "el_true") continue;
     std::vector<double> y;
@@ -352,10 +352,14 @@ Image energy_balance(const CaseData& c, ImageSink& sink) {
 
 std::vector<SnapshotImages> case_snapshots(const CaseData& c, ImageSink& sink) {
   std::vector<SnapshotImages> out;
+  // The snapshots of the last cycle (a run with a periodicity stop has them of several cycles).
+  double last_cycle_begin = -INFINITY;
+  if (c.indices.contains("last_cycle") && c.indices["last_cycle"].is_object())
+    last_cycle_begin = json_number(c.indices["last_cycle"], "begin", c.indices_file) - 1e-9;
   // Pair each fluid dataset with the leaflet dataset of the same time.
   int k = 0;
   for (const auto& e : c.snapshots) {
-    if (e.part != 0) continue;
+    if (e.part != 0 || e.time < last_cycle_begin) continue;
     const PvdEntry* leaf = nullptr;
     for (const auto& l : c.snapshots)
       if (l.part == 1 && l.time == e.time) leaf = &l;
@@ -418,12 +422,12 @@ std::vector<Image> case_series(const CaseData& c, ImageSink& sink) {
   // section-mean pressure, with the vena contracta and the V / A sections marked.
   if (c.sections && c.sections->rows() > 0) {
     const double tp = json_number(c.indices, "peak_flow_time", c.indices_file);
-    const auto& ts = results::column(*c.sections, &SectionRecord::t);
+    const auto& ts = contract::column(*c.sections, &SectionRecord::t);
     double best = ts.front();
     for (double v : ts)
       if (std::isfinite(tp) && std::abs(v - tp) < std::abs(best - tp)) best = v;
     auto rows = rows_where(*c.sections, &SectionRecord::t, best, 0);
-    const auto& xs = results::column(*c.sections, &SectionRecord::x);
+    const auto& xs = contract::column(*c.sections, &SectionRecord::x);
     std::sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) { return xs[a] < xs[b]; });
     std::vector<VLine> marks;
     const std::pair<const char*, const char*> named[] = {{"ventricle_x", "ventricle V"}, {"vena_contracta_x", "vena contracta"},
@@ -435,7 +439,7 @@ std::vector<Image> case_series(const CaseData& c, ImageSink& sink) {
     for (const auto& [member, title, ylabel] :
          {std::tuple<double SectionRecord::*, const char*, const char*>{&SectionRecord::a_jet, "True jet area along x at peak flow", "A_jet [cm]"},
           {&SectionRecord::p_mean, "Section-mean pressure along x at peak flow", "p_mean [dyn/cm²]"}}) {
-      const std::string col(results::column_of(member));
+      const std::string col(contract::column_of(member));
       if (!c.sections->has(col)) continue;
       PlotSpec spec;
       spec.size = {900, 620};
@@ -462,7 +466,7 @@ std::vector<Image> case_series(const CaseData& c, ImageSink& sink) {
     spec.title = "Velocity profiles at peak ejection flow";
     spec.xlabel = "u_x [cm/s]";
     spec.ylabel = "y [cm]";
-    const auto& x = results::column(*c.profiles, &ProfileRecord::x);
+    const auto& x = contract::column(*c.profiles, &ProfileRecord::x);
     std::vector<double> xs;
     for (double v : x)
       if (std::find(xs.begin(), xs.end(), v) == xs.end()) xs.push_back(v);
@@ -470,8 +474,8 @@ std::vector<Image> case_series(const CaseData& c, ImageSink& sink) {
     for (std::size_t k = 0; k < xs.size(); ++k) {
       const auto rows = rows_where(*c.profiles, &ProfileRecord::x, xs[k], 0);
       spec.series.push_back({std::string(k < 3 ? names[k] : "section") + ", x = " + fmt(xs[k], 3) + " cm",
-                             pick(results::column(*c.profiles, &ProfileRecord::ux), rows),
-                             pick(results::column(*c.profiles, &ProfileRecord::y), rows), palette(k),
+                             pick(contract::column(*c.profiles, &ProfileRecord::ux), rows),
+                             pick(contract::column(*c.profiles, &ProfileRecord::y), rows), palette(k),
                              line_style(k), marker_kind(k), 3, {}});
     }
     out.push_back(sink.save(line_plot(spec).image, c.name + "_profiles", spec.title,

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "results/escape.hpp"
+#include "contract/escape.hpp"
 
 namespace reports {
 
@@ -16,7 +16,7 @@ std::string pretty_unit(std::string_view unit) {
       p += to.size();
     }
   }
-  return results::xml_escape(u);
+  return contract::xml_escape(u);
 }
 
 std::string html_number(double v, int digits) {
@@ -90,7 +90,7 @@ summary { cursor: pointer; }
   std::string out;
   out += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   out += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-  out += "<title>" + results::xml_escape(title) + "</title>\n<style>" + css + "</style>\n</head>\n<body>\n<main>\n";
+  out += "<title>" + contract::xml_escape(title) + "</title>\n<style>" + css + "</style>\n</head>\n<body>\n<main>\n";
   out += body;
   out += "\n</main>\n</body>\n</html>\n";
   return out;

@@ -1,5 +1,5 @@
 #pragma once
-// HTML building blocks (escaping is results::xml_escape, for every string that comes from an input
+// HTML building blocks (escaping is contract::xml_escape, for every string that comes from an input
 // file): number and unit formatting, the page skeleton with its inline (responsive) CSS. No JavaScript, no network.
 #include <string>
 #include <string_view>

@@ -5,18 +5,18 @@
 #include <set>
 
 #include "reports/html.hpp"
-#include "results/case_status.hpp"
-#include "results/escape.hpp"
-#include "results/quantities.hpp"
+#include "contract/case_status.hpp"
+#include "contract/escape.hpp"
+#include "contract/quantities.hpp"
 
 namespace reports {
 
 namespace {
 
-using results::CaseStatus;
+using contract::CaseStatus;
 
-std::string esc(const std::string& s) { return results::xml_escape(s); }
-std::string status_name(const CaseData& c) { return std::string(results::name(c.status)); }
+std::string esc(const std::string& s) { return contract::xml_escape(s); }
+std::string status_name(const CaseData& c) { return std::string(contract::name(c.status)); }
 
 std::string figure(const Image& im) {
   return "<figure><img src=\"" + esc(im.src) + "\" alt=\"" + esc(im.alt) + "\" loading=\"lazy\"><figcaption>" +
@@ -73,7 +73,7 @@ std::string severity_cell(const Json& sev, const std::string& which) {
 
 std::vector<std::string> quantity_keys(const StudyData& study) {
   std::vector<std::string> keys;
-  for (const auto& q : results::kQuantities) keys.emplace_back(q.key);
+  for (const auto& q : contract::kQuantities) keys.emplace_back(q.key);
   for (const auto& c : study.cases) {  // keys the study writes beyond the documented list
     if (!c.complete() || !c.indices.contains("quantities") || !c.indices["quantities"].is_object()) continue;
     for (const auto& [k, v] : c.indices["quantities"].items())
@@ -196,7 +196,7 @@ std::string index_page(const StudyData& study, const StudyFigures& figures, cons
   for (const CaseData* c : cols)
     if (c->complete() && !first_complete) first_complete = c;
   for (const std::string& key : quantity_keys(study)) {
-    const results::QuantityInfo* info = results::find_quantity(key);
+    const contract::QuantityInfo* info = contract::find_quantity(key);
     const std::string g = info ? std::string(info->group) : "other";
     if (g != group) {
       group = g;
@@ -342,7 +342,7 @@ std::string case_page(const StudyData& study, const CaseData& c, const CaseFigur
        "<th>unit</th><th>clinical</th><th>clinical unit</th><th>sections −</th><th>sections +</th></tr>\n";
   for (const std::string& key : quantity_keys(study)) {
     const Json* q = ix.contains("quantities") && ix["quantities"].contains(key) ? &ix["quantities"][key] : nullptr;
-    const results::QuantityInfo* info = results::find_quantity(key);
+    const contract::QuantityInfo* info = contract::find_quantity(key);
     b += "<tr><td><code>" + esc(key) + "</code>" + (info ? "<br><small>" + esc(std::string(info->label)) + "</small>" : "") + "</td>";
     if (!q || !q->is_object()) {
       b += "<td class=\"muted\" colspan=\"6\">not in indices.json</td></tr>\n";

@@ -5,7 +5,7 @@
 #include <set>
 
 #include "reports/figures.hpp"
-#include "results/atomic_file.hpp"
+#include "contract/atomic_file.hpp"
 #include "reports/pages.hpp"
 #include "reports/study_data.hpp"
 
@@ -44,7 +44,7 @@ ReportStats write_report(const std::filesystem::path& study_dir) {
         if (!best || std::abs(s.time - t6) < std::abs(best->time - t6)) best = &s;
       if (best) sf.snapshots.emplace_back(c.name, best->pressure);
     }
-    results::write_file_atomically(out / (c.name + ".html"), case_page(study, c, cf, sf.fig5));
+    contract::write_file_atomically(out / (c.name + ".html"), case_page(study, c, cf, sf.fig5));
     ++stats.pages;
   }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -53,7 +53,7 @@ ReportStats write_report(const std::filesystem::path& study_dir) {
   std::strftime(when, sizeof when, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
   char gen[160];
   std::snprintf(gen, sizeof gen, "generated %s in %.1f s (%d images)", when, elapsed, sink.count());
-  results::write_file_atomically(out / "index.html", index_page(study, sf, gen));
+  contract::write_file_atomically(out / "index.html", index_page(study, sf, gen));
   ++stats.pages;
   // Remove what an older report left that this one did not rewrite (a renamed case, fewer
   // snapshots), so the folder holds exactly this report. Only our own kinds of file are touched.

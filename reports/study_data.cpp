@@ -6,15 +6,15 @@
 #include <regex>
 
 #include "reports/error.hpp"
-#include "results/atomic_file.hpp"
-#include "results/quantities.hpp"
+#include "contract/atomic_file.hpp"
+#include "contract/quantities.hpp"
 
 namespace reports {
 
 namespace fs = std::filesystem;
 
 Json load_json(const fs::path& file, bool versioned) {
-  const std::string text = results::read_file(file);
+  const std::string text = contract::read_file(file);
   Json j;
   try {
     j = Json::parse(text);
@@ -76,14 +76,14 @@ double CaseData::clinical(const std::string& key) const {
 std::string CaseData::unit(const std::string& key) const {
   if (const Json* q = quantity_entry(indices, key); q && q->contains("unit") && (*q)["unit"].is_string())
     return (*q)["unit"].get<std::string>();
-  const results::QuantityInfo* info = results::find_quantity(key);
+  const contract::QuantityInfo* info = contract::find_quantity(key);
   return info ? std::string(info->unit) : "";
 }
 
 std::string CaseData::clinical_unit(const std::string& key) const {
   if (const Json* q = quantity_entry(indices, key); q && q->contains("clinical_unit") && (*q)["clinical_unit"].is_string())
     return (*q)["clinical_unit"].get<std::string>();
-  const results::QuantityInfo* info = results::find_quantity(key);
+  const contract::QuantityInfo* info = contract::find_quantity(key);
   return info ? std::string(info->clinical) : "";
 }
 
@@ -119,7 +119,7 @@ StudyData load_study(const fs::path& dir) {
       throw ReportError(sf.string() + ": bad case name '" + c.name + "' (expected [A-Za-z0-9_.-]+, not starting with '.')");
     c.grade = json_number(e, "grade", sf);
     const std::string status = json_string(e, "status", sf);
-    const auto parsed = results::parse_case_status(status);
+    const auto parsed = contract::parse_case_status(status);
     if (!parsed) throw ReportError(sf.string() + ": case " + c.name + ": bad status '" + status + "'");
     c.status = *parsed;
     c.reason = json_string(e, "reason", sf);
@@ -135,10 +135,10 @@ StudyData load_study(const fs::path& dir) {
       if (!fs::exists(c.dir / "status.json")) throw ReportError((c.dir / "status.json").string() + ": missing");
       c.indices_file = c.dir / "indices.json";
       c.indices = load_json(c.indices_file);
-      c.series = results::read_csv(c.dir / "series.csv");
-      c.axis = results::read_csv(c.dir / "axis.csv");
-      if (fs::exists(c.dir / "sections.csv")) c.sections = results::read_csv(c.dir / "sections.csv");
-      if (fs::exists(c.dir / "profiles.csv")) c.profiles = results::read_csv(c.dir / "profiles.csv");
+      c.series = contract::read_csv(c.dir / "series.csv");
+      c.axis = contract::read_csv(c.dir / "axis.csv");
+      if (fs::exists(c.dir / "sections.csv")) c.sections = contract::read_csv(c.dir / "sections.csv");
+      if (fs::exists(c.dir / "profiles.csv")) c.profiles = contract::read_csv(c.dir / "profiles.csv");
       c.snapshots = read_pvd(c.dir / "fields.pvd");
       for (const auto& p : c.snapshots)
         if (!fs::exists(p.file))

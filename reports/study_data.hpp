@@ -11,14 +11,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "results/case_status.hpp"
-#include "results/csv.hpp"
+#include "contract/case_status.hpp"
+#include "contract/csv.hpp"
 #include "reports/vtk.hpp"
 
 namespace reports {
 
 using Json = nlohmann::json;
-using results::CsvTable;
+using contract::CsvTable;
 
 // Parses a JSON file; requires "schema_version": 1 when `versioned`.
 Json load_json(const std::filesystem::path& file, bool versioned = true);
@@ -30,12 +30,12 @@ std::string json_string(const Json& j, const std::string& key, const std::filesy
 struct CaseData {
   std::string name;
   double grade = 0;
-  results::CaseStatus status = results::CaseStatus::missing;
+  contract::CaseStatus status = contract::CaseStatus::missing;
   std::string reason;
   double runtime_s = 0;
   std::filesystem::path dir;  // absolute
   Json entry;                 // the summary.json entry
-  bool complete() const { return status == results::CaseStatus::complete; }
+  bool complete() const { return status == contract::CaseStatus::complete; }
   // Complete cases only:
   std::filesystem::path indices_file;
   Json indices;

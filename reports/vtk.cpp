@@ -6,7 +6,7 @@
 #include <regex>
 
 #include "reports/error.hpp"
-#include "results/atomic_file.hpp"
+#include "contract/atomic_file.hpp"
 
 namespace reports {
 
@@ -63,7 +63,7 @@ std::map<std::string, std::string> attributes(const std::string& tag) {
 
 Parsed parse(const std::filesystem::path& file, const std::string& type) {
   Parsed p;
-  p.text = results::read_file(file);
+  p.text = contract::read_file(file);
   auto fail = [&](const std::string& why) { throw ReportError(file.string() + ": " + why); };
   const std::string marker = "<AppendedData encoding=\"raw\">";
   const std::size_t app = p.text.find(marker);
@@ -257,7 +257,7 @@ Polyline read_vtp(const std::filesystem::path& file) {
 }
 
 std::vector<PvdEntry> read_pvd(const std::filesystem::path& file) {
-  const std::string text = results::read_file(file);
+  const std::string text = contract::read_file(file);
   if (text.find("<VTKFile type=\"Collection\"") == std::string::npos)
     throw ReportError(file.string() + ": not a VTK Collection (.pvd) file");
   static const std::regex dataset(R"re(<DataSet [^>]*/>)re");

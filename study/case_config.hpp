@@ -76,8 +76,10 @@ enum class TimeMode { transient, steady };
 struct TimeConfig {
   TimeMode mode{};
   double dt{};     // [s]
-  int cycles{};    // simulated periods of the inlet pulse
+  int cycles{};    // simulated periods of the inlet pulse (the most, with a periodicity stop)
   double t_end{};  // [s]: derived (cycles t4) for a pulse, given for a constant inlet
+  double periodicity{};  // stop when two consecutive cycles' indices agree this closely (0: off)
+  int min_cycles{};      // cycles run before the periodicity is checked
   bool operator==(const TimeConfig&) const = default;
 };
 

@@ -13,15 +13,15 @@
 #include "indices/pressure_gradient.hpp"
 #include "indices/severity.hpp"
 #include "indices/units.hpp"
-#include "results/quantities.hpp"
-#include "results/records.hpp"
+#include "contract/quantities.hpp"
+#include "contract/records.hpp"
 #include "study/config_rules.hpp"
 #include "study/section_recorder.hpp"
 #include "study/to_engine.hpp"
 
 namespace study {
 
-using results::CsvTable;
+using contract::CsvTable;
 
 namespace {
 
@@ -33,17 +33,19 @@ struct SectionWaves {
   Waveform flow_rate, mean_pressure, peak_velocity, jet_area, energy_flux;
 };
 
-std::vector<SectionWaves> split_sections(const SectionPlan& plan, const CsvTable& table) {
+// The section waveforms of the steps in [begin, end] (the other rows belong to other cycles).
+std::vector<SectionWaves> split_sections(const SectionPlan& plan, const CsvTable& table, double begin, double end) {
   std::vector<SectionWaves> waves(plan.x.size());
-  using results::SectionRecord;
-  const auto& t = results::column(table, &SectionRecord::t);
-  const auto& x = results::column(table, &SectionRecord::x);
-  const auto& q = results::column(table, &SectionRecord::Q);
-  const auto& p = results::column(table, &SectionRecord::p_mean);
-  const auto& u = results::column(table, &SectionRecord::u_max);
-  const auto& a = results::column(table, &SectionRecord::a_jet);
-  const auto& f = results::column(table, &SectionRecord::energy_flux);
+  using contract::SectionRecord;
+  const auto& t = contract::column(table, &SectionRecord::t);
+  const auto& x = contract::column(table, &SectionRecord::x);
+  const auto& q = contract::column(table, &SectionRecord::Q);
+  const auto& p = contract::column(table, &SectionRecord::p_mean);
+  const auto& u = contract::column(table, &SectionRecord::u_max);
+  const auto& a = contract::column(table, &SectionRecord::a_jet);
+  const auto& f = contract::column(table, &SectionRecord::energy_flux);
   for (std::size_t r = 0; r < table.rows(); ++r) {
+    if (t[r] < begin - 1e-9 || t[r] > end + 1e-9) continue;
     const int s = find_section(plan, x[r]);
     if (s < 0) throw std::runtime_error(table.file.string() + ": section x = " + engine::to_text(x[r]) + " is not in the plan");
     SectionWaves& w = waves[s];
@@ -67,9 +69,9 @@ Waveform squared(const Waveform& w) {
 
 // The series rows of [begin, end] as the waveform of one StepRecord member.
 template <class T>
-Waveform series_wave(const CsvTable& series, T results::StepRecord::*member, double begin, double end) {
-  const auto& t = results::column(series, &results::StepRecord::t);
-  const auto& v = results::column(series, member);
+Waveform series_wave(const CsvTable& series, T contract::StepRecord::*member, double begin, double end) {
+  const auto& t = contract::column(series, &contract::StepRecord::t);
+  const auto& v = contract::column(series, member);
   Waveform w;
   for (std::size_t r = 0; r < series.rows(); ++r) {
     if (t[r] < begin - 1e-9 || t[r] > end + 1e-9) continue;
@@ -107,7 +109,7 @@ struct Choice {
   int ventricle, aorta, vena_contracta, doppler;
 };
 
-// Every quantity of results/quantities.hpp that depends on the sections, for one choice of them.
+// Every quantity of contract/quantities.hpp that depends on the sections, for one choice of them.
 std::map<std::string, double> section_quantities(const CaseConfig& config, const SectionPlan& plan,
                                                  const std::vector<SectionWaves>& w, const Choice& c,
                                                  const indices::Ejection& ejection, const Waveform& valve_flow,
@@ -186,15 +188,14 @@ double section_width(const CaseConfig& config, double x) {
 }
 
 nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan, const CsvTable& sections,
-                               const CsvTable& series) {
+                               const CsvTable& series, double t_end) {
   using nlohmann::json;
   const bool steady = config.time.mode == TimeMode::steady;
   const double period = steady ? 1.0 : inlet_period(config);
-  const double t_end = steady ? 1.0 : config.time.t_end;
   const double cycle_begin = t_end - period;
   std::vector<std::string> warnings;
 
-  const std::vector<SectionWaves> w = split_sections(plan, sections);
+  const std::vector<SectionWaves> w = split_sections(plan, sections, cycle_begin, t_end);
   const Waveform& valve_flow = w[plan.valve].flow_rate;
   const indices::Ejection ejection = indices::find_ejection(valve_flow);
   if (ejection.empty()) throw std::runtime_error("no forward flow through the valve section in the last cycle: no ejection, no index");
@@ -217,7 +218,7 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
   const auto minus = shifted(-1.0), plus = shifted(+1.0);
 
   // Whole-domain truth and the cycle's energy balance from the series.
-  using S = results::StepRecord;
+  using S = contract::StepRecord;
   const auto cycle = [&](auto member) { return series_wave(series, member, cycle_begin, t_end); };
   const auto integral = [&](auto member) { return trapezoid(cycle(member)); };
   const auto change = [&](auto member) {
@@ -225,7 +226,7 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
     return c.values.back() - c.values.front();
   };
   std::map<std::string, double> all = values;
-  all["dissipation_cycle"] = steady ? results::column(series, &S::P_visc).front() : integral(&S::P_visc);
+  all["dissipation_cycle"] = steady ? contract::column(series, &S::P_visc).front() : integral(&S::P_visc);
   const Waveform q_cycle = cycle(&S::Q_valve);
   double forward = 0, total = 0;
   {
@@ -241,7 +242,7 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
   all["ejection_flow_mean"] = indices::ejection_mean(valve_flow, ejection);
 
   json quantities = json::object();
-  for (const results::QuantityInfo& info : results::kQuantities) {
+  for (const contract::QuantityInfo& info : contract::kQuantities) {
     const std::string key(info.key);
     const double v = all.count(key) ? all.at(key) : nan;
     double clinical = nan;
@@ -344,6 +345,7 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
   const auto& q_t = valve_flow.t;
   json result{{"schema_version", 1},
               {"last_cycle", {{"begin", cycle_begin}, {"end", t_end}}},
+              {"cycles", steady ? 0L : std::lround(t_end / period)},
               {"ejection", {{"begin", ejection.intervals.front().start}, {"end", ejection.intervals.back().end}}},
               {"peak_flow_time", q_t[peak]},
               {"sections",
@@ -362,6 +364,29 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
               {"energy_cycle", energy},
               {"quality", quality}};
   return result;
+}
+
+const std::vector<std::string>& periodicity_quantities() {
+  static const std::vector<std::string> keys{"el_true",       "dissipation_cycle", "tpg_catheter_mean", "tpg_net_mean",
+                                             "tpg_doppler_mean", "eoa_doppler",    "eoa_gorlin_net",    "eoa_true_jet",
+                                             "el_garcia",     "elco",              "forward_volume"};
+  return keys;
+}
+
+double cycle_change(const nlohmann::json& previous, const nlohmann::json& last) {
+  double change = nan;
+  for (const std::string& key : periodicity_quantities()) {
+    const auto value = [&](const nlohmann::json& j) {
+      const auto& v = j.at("quantities").at(key).at("value");
+      return v.is_number() ? v.get<double>() : nan;
+    };
+    const double a = value(previous), b = value(last);
+    if (!std::isfinite(a) || !std::isfinite(b)) continue;
+    const double scale = std::max(std::abs(a), std::abs(b));
+    const double d = scale > 0 ? std::abs(a - b) / scale : 0.0;
+    change = std::isnan(change) ? d : std::max(change, d);
+  }
+  return change;
 }
 
 }  // namespace study

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "study/case_config.hpp"
-#include "results/csv.hpp"
+#include "contract/csv.hpp"
 #include "study/section_plan.hpp"
 
 namespace study {
@@ -16,9 +16,17 @@ namespace study {
 // The full-channel width of the section at x [cm] (twice the wall height of the geometry).
 double section_width(const CaseConfig& config, double x);
 
-// indices.json without the "case"/"grade" keys (the caller adds them). Throws std::runtime_error when
-// the cycle has no forward flow through the valve (no ejection: the indices are undefined).
-nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan, const results::CsvTable& sections,
-                               const results::CsvTable& series);
+// indices.json without the "case"/"grade" keys (the caller adds them), for the cycle that ends at
+// t_end (the run's last time: a periodicity stop may end it before time.t_end); rows of the files
+// outside that cycle are ignored. Throws std::runtime_error when the cycle has no forward flow
+// through the valve (no ejection: the indices are undefined).
+nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan, const contract::CsvTable& sections,
+                               const contract::CsvTable& series, double t_end);
+
+// The indices a periodicity stop compares between consecutive cycles (time.periodicity).
+const std::vector<std::string>& periodicity_quantities();
+// The largest relative change of those quantities between two indices.json objects (NaN when
+// none is finite in both).
+double cycle_change(const nlohmann::json& previous, const nlohmann::json& last);
 
 }  // namespace study

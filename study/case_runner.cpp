@@ -8,9 +8,10 @@
 
 #include "engine/common/errors.hpp"
 #include "engine/run/run.hpp"
-#include "results/case_status.hpp"
-#include "results/csv.hpp"
+#include "contract/case_status.hpp"
+#include "contract/csv.hpp"
 #include "study/case_indices.hpp"
+#include "study/cycle_watch.hpp"
 #include "study/code_version.hpp"
 #include "study/config_hash.hpp"
 #include "study/json_io.hpp"
@@ -22,7 +23,7 @@ namespace study {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using results::CaseStatus;
+using contract::CaseStatus;
 
 namespace {
 
@@ -95,11 +96,13 @@ class Watch final : public engine::Observer {
   double next_ = 0.0;
 };
 
-// The steps of the last cycle: from t_end - T (inclusive) to the end (steady: both records).
+// The steps of the last cycle: from t_end - T (inclusive) to the end (steady: both records);
+// with a periodicity stop, of every cycle that can be compared: from cycle min_cycles - 1 on.
 long first_recorded_step(const CaseConfig& config) {
   if (config.time.mode == TimeMode::steady) return 0;
   const long steps = std::lround(config.time.t_end / config.time.dt);
   const long period_steps = std::lround(inlet_period(config) / config.time.dt);
+  if (config.time.periodicity > 0) return std::max(1L, (config.time.min_cycles - 2) * period_steps);
   return std::max(1L, steps - period_steps);
 }
 
@@ -107,13 +110,15 @@ long first_recorded_step(const CaseConfig& config) {
 long compute(const CaseJob& job, const ProgressSink& progress, bool resume, double& runtime) {
   const CaseConfig& config = job.spec.config;
   const engine::CaseInput input = to_case_input(config, job.folder);
+  const long cycle_steps = config.time.periodicity > 0 ? std::lround(inlet_period(config) / config.time.dt) : 0;
   SectionRecorder sections(job.folder, config, plan_sections(config), first_recorded_step(config),
-                           config.output.snapshot_times);
+                           config.output.snapshot_times, cycle_steps);
+  CycleWatch cycles(job.folder, config, plan_sections(config));
   Watch watch(config.limits.wall_time_s, progress);
   std::optional<fs::path> checkpoint;
   if (resume) checkpoint = job.folder / "checkpoint.bin";
   try {
-    const engine::RunSummary summary = engine::run(input, {&sections, &watch}, checkpoint);
+    const engine::RunSummary summary = engine::run(input, {&sections, &cycles, &watch}, checkpoint);
     runtime = watch.runtime();
     return summary.last_step;
   } catch (const engine::InvalidInput& e) {
@@ -133,7 +138,7 @@ std::string case_hash(const json& resolved) { return config_hash(resolved.dump()
 
 bool case_is_complete(const CaseJob& job) {
   const auto status = read_status(job.folder);
-  if (!status || results::parse_case_status(status->value("status", "")) != CaseStatus::complete) return false;
+  if (!status || contract::parse_case_status(status->value("status", "")) != CaseStatus::complete) return false;
   if (status->value("config_hash", "") != case_hash(job.spec.resolved) || status->value("code_version", "") != code_version())
     return false;
   for (const char* file : kCaseFiles)
@@ -151,7 +156,7 @@ CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress) {
     return outcome;
   }
   const auto status = read_status(job.folder);
-  const bool resumable = status && results::parse_case_status(status->value("status", "")) == CaseStatus::running &&
+  const bool resumable = status && contract::parse_case_status(status->value("status", "")) == CaseStatus::running &&
                          status->value("config_hash", "") == case_hash(job.spec.resolved) &&
                          status->value("code_version", "") == code_version() &&
                          fs::exists(job.folder / "checkpoint.bin") && job.spec.config.time.mode == TimeMode::transient;
@@ -171,9 +176,21 @@ CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress) {
     if (job.spec.config.valve.mode == ValveMode::none)
       throw std::runtime_error("valve.mode = \"none\": the study runner computes the indices of valve cases only");
     outcome.steps = compute(job, progress, resumable, runtime);
-    const results::CsvTable sections = results::read_csv(job.folder / "sections.csv");
-    const results::CsvTable series = results::read_csv(job.folder / "series.csv");
-    json indices = compute_indices(job.spec.config, plan_sections(job.spec.config), sections, series);
+    const contract::CsvTable sections = contract::read_csv(job.folder / "sections.csv");
+    const contract::CsvTable series = contract::read_csv(job.folder / "series.csv");
+    const CaseConfig& config = job.spec.config;
+    const double t_end = contract::column(series, &contract::StepRecord::t).back();
+    json indices = compute_indices(config, plan_sections(config), sections, series, t_end);
+    if (config.time.periodicity > 0) {
+      double change = NAN;
+      try {
+        change = cycle_change(compute_indices(config, plan_sections(config), sections, series, t_end - inlet_period(config)),
+                              indices);
+      } catch (const std::exception&) {
+      }
+      indices["quality"]["cycle_change"] = std::isfinite(change) ? json(change) : json(nullptr);
+      indices["quality"]["periodic"] = std::isfinite(change) && change <= config.time.periodicity;
+    }
     indices["case"] = job.spec.name;
     indices["grade"] = job.spec.grade ? json(*job.spec.grade) : json(nullptr);
     write_json_atomically(job.folder / "indices.json", indices);

@@ -78,6 +78,8 @@ void valve_rules(const Resolver& r, CaseConfig& c) {
 void time_rules(const Resolver& r, CaseConfig& c) {
   TimeConfig& t = c.time;
   const json* t_end = r.find("time", "t_end");
+  if (t.periodicity > 0 && (t.mode == TimeMode::steady || c.inlet.kind != InletKind::paper_pulse))
+    r.fail("time", "periodicity", t.periodicity, "must be 0 unless the run is transient with inlet.kind \"paper_pulse\"");
   if (t.mode == TimeMode::steady) {
     if (c.fluid.convection) r.fail("fluid", "convection", true, "must be false for time.mode \"steady\" (a Stokes solve)");
     if (c.valve.mode != ValveMode::fixed && c.valve.mode != ValveMode::none)
@@ -87,6 +89,8 @@ void time_rules(const Resolver& r, CaseConfig& c) {
     if (t_end && t_end->get<double>() != 0) r.fail("time", "t_end", *t_end, "must be 0 (or absent) for time.mode \"steady\"");
     t.t_end = 0;
   } else if (c.inlet.kind == InletKind::paper_pulse) {
+    if (t.periodicity > 0 && t.min_cycles > t.cycles)
+      r.fail("time", "min_cycles", t.min_cycles, "must be at most time.cycles (" + std::to_string(t.cycles) + ")");
     const double derived = t.cycles * c.inlet.t4;
     if (t_end && std::abs(t_end->get<double>() - derived) > 1e-9 * derived)
       r.fail("time", "t_end", *t_end,
@@ -117,8 +121,15 @@ void output_rules(const Resolver& r, CaseConfig& c) {
     if (t.mode == TimeMode::steady) {
       o.snapshot_times = {0.0};  // the steady state
     } else if (c.inlet.kind == InletKind::paper_pulse) {
-      const double start = t.t_end - c.inlet.t4;  // the last cycle
-      o.snapshot_times = {start + 0.3125 * c.inlet.t4, start + 0.8125 * c.inlet.t4, t.t_end};
+      // Peak opening, closed valve and end of the last cycle; with a periodicity stop the last
+      // cycle is not known in advance: of every cycle that can be the last.
+      const int first = t.periodicity > 0 ? t.min_cycles : t.cycles;
+      o.snapshot_times.clear();
+      for (int k = first; k <= t.cycles; ++k) {
+        const double start = t.t_end - (t.cycles - k + 1) * c.inlet.t4;
+        o.snapshot_times.insert(o.snapshot_times.end(), {start + 0.3125 * c.inlet.t4, start + 0.8125 * c.inlet.t4,
+                                                         t.t_end - (t.cycles - k) * c.inlet.t4});
+      }
     } else {
       o.snapshot_times = {t.t_end};
     }

@@ -1,5 +1,5 @@
 #pragma once
-// JSON files of the study: written atomically (temporary file + rename, results/atomic_file), read with a
+// JSON files of the study: written atomically (temporary file + rename, contract/atomic_file), read with a
 // clear error naming the file.
 #include <filesystem>
 
@@ -9,7 +9,7 @@ namespace study {
 
 // Pretty-printed (2 spaces), keys sorted, a final newline. Non-finite numbers must already be null.
 void write_json_atomically(const std::filesystem::path& file, const nlohmann::json& value);
-// Throws results::Error naming the file when it is missing or not valid JSON.
+// Throws contract::Error naming the file when it is missing or not valid JSON.
 nlohmann::json read_json_file(const std::filesystem::path& file);
 
 }  // namespace study

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "study/protocol.hpp"
-#include "results/quantities.hpp"
+#include "contract/quantities.hpp"
 
 namespace study {
 
@@ -197,9 +197,9 @@ RankingCheck read_check(const json& check, const std::string& path, const std::v
   RankingCheck r;
   if (!check.contains("quantity")) fail(join(path, "quantity"), "required");
   r.quantity = get_string(check, "quantity", path);
-  if (!results::find_quantity(r.quantity)) {
+  if (!contract::find_quantity(r.quantity)) {
     std::vector<std::string> keys;
-    for (const auto& q : results::kQuantities) keys.emplace_back(q.key);
+    for (const auto& q : contract::kQuantities) keys.emplace_back(q.key);
     fail(join(path, "quantity"), r.quantity, "unknown quantity" + suggest(r.quantity, keys));
   }
   if (!check.contains("expected")) fail(join(path, "expected"), "required (\"increasing\" or \"decreasing\")");

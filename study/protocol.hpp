@@ -48,7 +48,7 @@ struct CaseSpec {
 enum class Direction { increasing, decreasing };
 
 struct RankingCheck {
-  std::string quantity;  // a key of results::kQuantities (results/quantities.hpp)
+  std::string quantity;  // a key of contract::kQuantities (contract/quantities.hpp)
   Direction expected;    // the quantity's expected trend with increasing grade
   std::vector<std::string> cases;  // resolved: never empty (absent = every case with a grade)
   // Adjacent grades a, b are "strictly ordered" when their difference in the expected direction

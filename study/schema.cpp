@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "results/quantities.hpp"
+#include "contract/quantities.hpp"
 
 namespace study {
 
@@ -198,6 +198,12 @@ std::vector<Parameter> build_schema() {
               "steady: fluid.convection false, valve.mode fixed or none, inlet.kind constant"}),
       number(&C::time, &TimeConfig::dt, {"time.dt", 1e-3, "(0, 0.1]", "s", "time step"}),
       integer(&C::time, &TimeConfig::cycles, {"time.cycles", 5, "[1, inf)", "1", "simulated periods of the pulse"}),
+      number(&C::time, &TimeConfig::periodicity,
+             {"time.periodicity", 0.0, "[0, 0.5]", "1",
+              "stop when the compared indices of two consecutive cycles agree within this relative tolerance (0: run time.cycles cycles)",
+              "0 unless transient with the paper pulse"}),
+      integer(&C::time, &TimeConfig::min_cycles,
+              {"time.min_cycles", 2, "[2, 1000]", "1", "cycles run before the periodicity is checked", "≤ time.cycles when time.periodicity > 0"}),
       number(&C::time, &TimeConfig::t_end,
              {"time.t_end", 0.0, "[0, inf)", "s", "end time", "paper pulse: = cycles × t4 when given; constant inlet: required, > 0; steady: 0",
               "cycles × inlet.t4 (paper pulse), 0 (steady)"}),
@@ -373,7 +379,7 @@ nlohmann::json protocol_json_schema() {
   std::vector<std::string> sweepable, quantities;
   for (const auto& p : schema())
     if (p.sweepable()) sweepable.push_back(p.path);
-  for (const auto& q : results::kQuantities) quantities.emplace_back(q.key);
+  for (const auto& q : contract::kQuantities) quantities.emplace_back(q.key);
   return {
       {"$schema", "https://json-schema.org/draft/2020-12/schema"},
       {"title", "Aortic valve stenosis study protocol (docs/protocols.md)"},

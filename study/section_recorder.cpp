@@ -30,9 +30,9 @@ int vena_contracta(const SectionPlan& plan, std::span<const double> jet_areas, d
 }
 
 SectionRecorder::SectionRecorder(std::filesystem::path folder, const CaseConfig& config, SectionPlan plan,
-                                 long first_step, std::vector<double> axis_times)
+                                 long first_step, std::vector<double> axis_times, long cycle_steps)
     : folder_(std::move(folder)), config_(config), plan_(std::move(plan)), first_step_(first_step),
-      axis_times_(std::move(axis_times)) {}
+      axis_times_(std::move(axis_times)), cycle_steps_(cycle_steps) {}
 
 void SectionRecorder::on_start(const engine::RunStart& start) {
   probe_ = std::make_unique<engine::FieldProbe>(start.mesh);
@@ -46,13 +46,13 @@ void SectionRecorder::on_start(const engine::RunStart& start) {
   }
   samples_ = config_.sections.samples > 0 ? config_.sections.samples : static_cast<int>(std::lround(4.0 * height / cell)) + 1;
   axis_spacing_ = 0.5 * start.mesh.smallest_edge(start.mesh.tag("axis"));
-  const auto open = [&](const char* name, std::vector<results::CsvColumn> columns) {
-    return std::make_unique<results::CsvWriter>(
-        folder_ / name, std::move(columns), start.resumed ? results::CsvMode::resume_sparse : results::CsvMode::create,
+  const auto open = [&](const char* name, std::vector<contract::CsvColumn> columns) {
+    return std::make_unique<contract::CsvWriter>(
+        folder_ / name, std::move(columns), start.resumed ? contract::CsvMode::resume_sparse : contract::CsvMode::create,
         static_cast<double>(start.first_step - 1));
   };
-  sections_ = open("sections.csv", results::columns_of<results::SectionRecord>());
-  axis_ = open("axis.csv", results::columns_of<results::AxisRecord>());
+  sections_ = open("sections.csv", contract::columns_of<contract::SectionRecord>());
+  axis_ = open("axis.csv", contract::columns_of<contract::AxisRecord>());
 }
 
 SectionRecorder::Measure SectionRecorder::measure(const Eigen::VectorXd& state, int section, long n, double t) const {
@@ -61,7 +61,7 @@ SectionRecorder::Measure SectionRecorder::measure(const Eigen::VectorXd& state, 
   Measure m;
   m.profile = probe_->sample_section(state, x, samples_);
   const indices::SectionQuantities q = indices::section_quantities(full_profile(m.profile));
-  results::SectionRecord& r = m.record;
+  contract::SectionRecord& r = m.record;
   r.step = n;
   r.t = t;
   r.x = x;
@@ -83,8 +83,8 @@ void SectionRecorder::record_axis(const Eigen::VectorXd& state, long n, double t
   const engine::ProbeSamples s = probe_->sample_points(state, points);
   for (int k = 0; k < count; ++k) {
     const double speed2 = s.ux[k] * s.ux[k] + s.uy[k] * s.uy[k];
-    const results::AxisRecord r{n, t, points[k].x(), s.ux[k], s.p[k], s.p[k] + 0.5 * config_.fluid.rho * speed2};
-    axis_->append(results::row_of(r));
+    const contract::AxisRecord r{n, t, points[k].x(), s.ux[k], s.p[k], s.p[k] + 0.5 * config_.fluid.rho * speed2};
+    axis_->append(contract::row_of(r));
   }
 }
 
@@ -94,6 +94,7 @@ void SectionRecorder::on_step(const engine::StepView& step) {
   const Eigen::VectorXd& state = step.fluid.state();
   if (std::binary_search(axis_steps_.begin(), axis_steps_.end(), n)) record_axis(state, n, t);
   if (n < first_step_) return;
+  if (cycle_steps_ > 0 && n % cycle_steps_ == 1 % cycle_steps_) peak_flow_ = -1e300;  // a new cycle
   std::vector<double> jet_areas(plan_.x.size());
   std::vector<engine::SectionSample> profiles(plan_.x.size());
   double valve_flow = 0;
@@ -101,7 +102,7 @@ void SectionRecorder::on_step(const engine::StepView& step) {
     Measure m = measure(state, i, n, t);
     jet_areas[i] = m.record.a_jet;
     if (i == plan_.valve) valve_flow = m.record.Q;
-    sections_->append(results::row_of(m.record));
+    sections_->append(contract::row_of(m.record));
     profiles[i] = std::move(m.profile);
   }
   if (valve_flow > peak_flow_) {
@@ -113,7 +114,7 @@ void SectionRecorder::on_step(const engine::StepView& step) {
 }
 
 void SectionRecorder::write_profiles() const {
-  results::CsvWriter csv(folder_ / "profiles.csv", results::columns_of<results::ProfileRecord>());
+  contract::CsvWriter csv(folder_ / "profiles.csv", contract::columns_of<contract::ProfileRecord>());
   if (!peak_profiles_.empty()) {
     const int vc = vena_contracta(plan_, peak_jet_areas_, config_.sections.aorta_x);
     for (int section : {plan_.ventricle, vc, plan_.aorta}) {
@@ -122,10 +123,10 @@ void SectionRecorder::write_profiles() const {
       // Full channel: the mirror image (y < 0) first, then the sampled half.
       const int n = static_cast<int>(s.y.size());
       for (int k = n - 1; k >= 1; --k) {
-        csv.append(results::row_of(results::ProfileRecord{s.x, peak_time_, -s.y[k], s.ux[k], -s.uy[k], s.p[k]}));
+        csv.append(contract::row_of(contract::ProfileRecord{s.x, peak_time_, -s.y[k], s.ux[k], -s.uy[k], s.p[k]}));
       }
       for (int k = 0; k < n; ++k) {
-        csv.append(results::row_of(results::ProfileRecord{s.x, peak_time_, s.y[k], s.ux[k], s.uy[k], s.p[k]}));
+        csv.append(contract::row_of(contract::ProfileRecord{s.x, peak_time_, s.y[k], s.ux[k], s.uy[k], s.p[k]}));
       }
     }
   }

@@ -3,7 +3,7 @@
 // last cycle (sections.csv: Q, section-mean p, peak u_x, true jet area, mechanical energy flux,
 // all of the full channel), the axis at the snapshot steps (axis.csv, the paper's Fig. 6), and
 // keeps the profiles of the step of peak valve flow, written as profiles.csv (V, VC, A) at the
-// end. The records and columns are results/records.hpp's. The engine's probe gives the arrays;
+// end. The records and columns are contract/records.hpp's. The engine's probe gives the arrays;
 // `indices` turns them into section quantities. Sample counts follow the mesh's cell sizes.
 #include <filesystem>
 #include <memory>
@@ -13,7 +13,7 @@
 
 #include "engine/probes/line_probe.hpp"
 #include "engine/run/observer.hpp"
-#include "results/csv.hpp"
+#include "contract/csv.hpp"
 #include "study/case_config.hpp"
 #include "study/section_plan.hpp"
 
@@ -26,8 +26,10 @@ int vena_contracta(const SectionPlan& plan, std::span<const double> jet_areas, d
 class SectionRecorder final : public engine::Observer {
  public:
   // Records the steps n >= first_step, and axis.csv at the steps nearest to axis_times.
+  // cycle_steps > 0: several cycles are recorded, and profiles.csv is of the last one's peak (the
+  // peak search starts again after every cycle_steps).
   SectionRecorder(std::filesystem::path folder, const CaseConfig& config, SectionPlan plan, long first_step,
-                  std::vector<double> axis_times);
+                  std::vector<double> axis_times, long cycle_steps = 0);
   void on_start(const engine::RunStart& start) override;
   void on_step(const engine::StepView& step) override;
   // Completed: writes profiles.csv and commits the CSV files.
@@ -38,7 +40,7 @@ class SectionRecorder final : public engine::Observer {
 
  private:
   struct Measure {
-    results::SectionRecord record;
+    contract::SectionRecord record;
     engine::SectionSample profile;
   };
   Measure measure(const Eigen::VectorXd& state, int section, long n, double t) const;
@@ -50,11 +52,12 @@ class SectionRecorder final : public engine::Observer {
   SectionPlan plan_;
   long first_step_;
   std::vector<double> axis_times_;
+  long cycle_steps_;
   std::vector<long> axis_steps_;
   std::unique_ptr<engine::FieldProbe> probe_;
   int samples_ = 0;           // points per section profile (half channel)
   double axis_spacing_ = 0;   // [cm]
-  std::unique_ptr<results::CsvWriter> sections_, axis_;
+  std::unique_ptr<contract::CsvWriter> sections_, axis_;
   // The step of peak valve flow so far: its time, flow, jet areas and profiles (half channel).
   double peak_flow_ = -1e300, peak_time_ = 0;
   std::vector<double> peak_jet_areas_;

@@ -15,7 +15,7 @@
 #include <string>
 
 #include "engine/common/errors.hpp"
-#include "results/case_status.hpp"
+#include "contract/case_status.hpp"
 #include "study/case_runner.hpp"
 #include "study/json_io.hpp"
 #include "study/summary.hpp"
@@ -84,8 +84,8 @@ std::string progress_line(const std::string& name, const CaseProgress& p) {
 void mark_dead(const CaseJob& job, const std::string& reason) {
   try {
     json status = read_json_file(job.folder / "status.json");
-    if (results::parse_case_status(status.value("status", "")) != results::CaseStatus::running) return;
-    status["status"] = name(results::CaseStatus::failed);
+    if (contract::parse_case_status(status.value("status", "")) != contract::CaseStatus::running) return;
+    status["status"] = name(contract::CaseStatus::failed);
     status["reason"] = reason;
     write_json_atomically(job.folder / "status.json", status);
   } catch (const std::exception&) {
@@ -226,7 +226,7 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
       } else {
         try {
           const json s = read_json_file(job.folder / "status.json");
-          line += results::parse_case_status(s.value("status", "")) == results::CaseStatus::complete
+          line += contract::parse_case_status(s.value("status", "")) == contract::CaseStatus::complete
                       ? "complete in " + format_duration(s.value("runtime_s", 0.0))
                       : "FAILED: " + s.value("reason", std::string("?"));
         } catch (const std::exception& e) {

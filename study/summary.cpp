@@ -3,9 +3,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "results/atomic_file.hpp"
-#include "results/case_status.hpp"
-#include "results/quantities.hpp"
+#include "contract/atomic_file.hpp"
+#include "contract/case_status.hpp"
+#include "contract/quantities.hpp"
 #include "study/case_runner.hpp"
 #include "study/config_hash.hpp"
 #include "study/json_io.hpp"
@@ -14,9 +14,9 @@ namespace study {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using results::CaseStatus;
-using results::kQuantities;
-using results::QuantityInfo;
+using contract::CaseStatus;
+using contract::kQuantities;
+using contract::QuantityInfo;
 
 namespace {
 
@@ -50,7 +50,7 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
     CaseValues v{spec.name, spec.grade, false, {}};
     try {
       const json status = read_json_file(folder / "status.json");
-      const auto state = results::parse_case_status(status.value("status", ""));
+      const auto state = contract::parse_case_status(status.value("status", ""));
       entry["status"] = name(state.value_or(CaseStatus::missing));
       entry["reason"] = status.value("reason", "");
       entry["runtime_s"] = status.value("runtime_s", 0.0);
@@ -122,7 +122,7 @@ void write_summary(const StudySummary& summary, const fs::path& output) {
   write_json_atomically(output / "summary.json", summary.json);
   static const char* const quality_keys[] = {"leakage_max", "energy_residual_max", "coupling_iterations_max",
                                              "periodicity"};
-  results::write_file_atomically(output / "summary.csv", [&](std::ostream& out) {
+  contract::write_file_atomically(output / "summary.csv", [&](std::ostream& out) {
     out << "case,grade,status,runtime_s";
     for (const QuantityInfo& q : kQuantities) out << ',' << q.key;
     out << ",severity_tpg,severity_eoa";

@@ -10,8 +10,8 @@
 #include <string_view>
 
 #include "engine/common/errors.hpp"
-#include "results/atomic_file.hpp"
-#include "results/escape.hpp"
+#include "contract/atomic_file.hpp"
+#include "contract/escape.hpp"
 
 namespace engine {
 namespace {
@@ -41,7 +41,7 @@ void append_raw(std::string& bytes, T value) {
 }
 
 std::string array_attributes(std::string_view type, std::string_view name, int components) {
-  return "type=\"" + std::string(type) + "\" Name=\"" + results::xml_escape(name) + "\" NumberOfComponents=\"" +
+  return "type=\"" + std::string(type) + "\" Name=\"" + contract::xml_escape(name) + "\" NumberOfComponents=\"" +
          std::to_string(components) + "\"";
 }
 
@@ -122,7 +122,7 @@ void write_vtk_xml(const std::filesystem::path& file, std::string_view type, con
   }
   header += "    </Piece>\n  </" + std::string(type) + ">\n  <AppendedData encoding=\"raw\">\n   _";
 
-  results::write_file_atomically(
+  contract::write_file_atomically(
       file,
       [&](std::ostream& out) {
         out << header;
@@ -226,10 +226,10 @@ void PvdCollection::write() const {
       "  <Collection>\n";
   for (const Entry& entry : entries_) {
     text += "    <DataSet timestep=\"" + seventeen_digits(entry.time) + "\" group=\"\" part=\"" +
-            std::to_string(entry.part) + "\" file=\"" + results::xml_escape(entry.dataset) + "\"/>\n";
+            std::to_string(entry.part) + "\" file=\"" + contract::xml_escape(entry.dataset) + "\"/>\n";
   }
   text += "  </Collection>\n</VTKFile>\n";
-  results::write_file_atomically(file_, [&text](std::ostream& out) { out << text; });
+  contract::write_file_atomically(file_, [&text](std::ostream& out) { out << text; });
 }
 
 }  // namespace engine

@@ -7,7 +7,7 @@
 #include <iterator>
 #include <string>
 
-#include "results/atomic_file.hpp"
+#include "contract/atomic_file.hpp"
 
 namespace engine {
 
@@ -59,7 +59,7 @@ std::string encode(std::uint32_t kind, long step, std::uint64_t vertices,
 }
 
 void write_bytes(const std::filesystem::path& file, const std::string& bytes) {
-  results::write_file_atomically(file, bytes);
+  contract::write_file_atomically(file, bytes);
 }
 
 [[noreturn]] void fail(const std::filesystem::path& file, const std::string& reason) {

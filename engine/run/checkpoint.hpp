@@ -30,7 +30,7 @@ struct CheckpointContent {
 
 // Writes the checkpoint of `fsi` (its fluid, structure and coupling) after step `step`, atomically
 // (write_file_atomically: `file` holds the previous or the new checkpoint, never a torn one).
-// Throws results::Error naming the file if writing fails.
+// Throws contract::Error naming the file if writing fails.
 void write_checkpoint(const std::filesystem::path& file, const FsiSolver& fsi, long step,
                       std::span<const double> extra = {});
 // The same for a fluid-only run.

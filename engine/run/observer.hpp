@@ -1,5 +1,5 @@
 #pragma once
-// What a run tells the world: after each step one StepRecord (results/records.hpp) and a read-only
+// What a run tells the world: after each step one StepRecord (contract/records.hpp) and a read-only
 // view of the state it describes. Every output is an observer (the series, the snapshots, the
 // checkpoints, the study's sections and progress); the run owns none of them.
 #include <span>
@@ -8,11 +8,11 @@
 #include "engine/fluid/fluid_solver.hpp"
 #include "engine/mesh/mesh.hpp"
 #include "engine/run/time_loop.hpp"
-#include "results/records.hpp"
+#include "contract/records.hpp"
 
 namespace engine {
 
-using StepRecord = results::StepRecord;
+using StepRecord = contract::StepRecord;
 
 // The embedded surface of the step: the polyline (an open leaflet starts at its hinge, which
 // carries no multiplier point, so its multiplier is zero) and the multipliers [dyn/cm].
@@ -47,6 +47,9 @@ class Observer {
   virtual void on_step(const StepView& step) = 0;
   // Once at the end; aborted when a step or an observer threw (the exception then propagates).
   virtual void on_end(RunEnd /*end*/) {}
+  // True when the run may end after the step just reported (e.g. the flow is periodic): the run
+  // then ends, completed, before its grid's last step. Asked after every step.
+  virtual bool finished() const { return false; }
   // What the observer must carry across a restart, saved in every checkpoint, and given back by
   // restore_state before on_start of the resumed run (the same observers, in the same order).
   virtual std::vector<double> saved_state() const { return {}; }

@@ -1,5 +1,6 @@
 #include "engine/run/run.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -153,6 +154,7 @@ RunSummary run(const CaseInput& input, const std::vector<Observer*>& caller,
         model.step(grid.time(n), grid.dt);
         notify(observers, model.record(n, grid.time(n)), model);
         summary.last_step = n;
+        if (std::any_of(observers.begin(), observers.end(), [](const Observer* o) { return o->finished(); })) break;
       }
     }
   } catch (...) {

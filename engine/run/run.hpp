@@ -15,7 +15,7 @@ namespace engine {
 
 struct RunSummary {
   long first_step = 1;   // 1, or k + 1 after a restart from the checkpoint of step k
-  long last_step = 0;    // the last step reported
+  long last_step = 0;    // the last step reported (before the grid's end when an observer finished it)
   long checkpoints = 0;  // checkpoints written by this run
   SolverCounts linear_solver;  // of the fluid block (a structure adds its augmented solves)
 };

@@ -9,10 +9,10 @@ namespace engine {
 SeriesWriter::SeriesWriter(std::filesystem::path file) : file_(std::move(file)) {}
 
 void SeriesWriter::on_start(const RunStart& start) {
-  const auto columns = results::columns_of<StepRecord>();
-  csv_ = start.resumed ? std::make_unique<results::CsvWriter>(file_, columns, results::CsvMode::resume,
+  const auto columns = contract::columns_of<StepRecord>();
+  csv_ = start.resumed ? std::make_unique<contract::CsvWriter>(file_, columns, contract::CsvMode::resume,
                                                              static_cast<double>(start.first_step - 1))
-                       : std::make_unique<results::CsvWriter>(file_, columns);
+                       : std::make_unique<contract::CsvWriter>(file_, columns);
   next_step_ = start.first_step;
 }
 
@@ -21,7 +21,7 @@ void SeriesWriter::on_step(const StepView& step) {
     throw InvalidInput("step of the series record", std::to_string(step.record.step),
                        "expected " + std::to_string(next_step_) + " (steps follow each other, a resumed run "
                        "continues after its checkpoint)");
-  csv_->append(results::row_of(step.record));
+  csv_->append(contract::row_of(step.record));
   ++next_step_;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// series.csv: one row per StepRecord, the columns of results::series_fields() (docs/results.md
+// series.csv: one row per StepRecord, the columns of contract::series_fields() (docs/results.md
 // "series.csv"). Written to series.csv.partial and committed when the run completes; a resumed
 // run continues the .partial after its checkpoint's step (the finished file is then
 // byte-identical to an uninterrupted run's).
@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "engine/run/observer.hpp"
-#include "results/csv.hpp"
+#include "contract/csv.hpp"
 
 namespace engine {
 
@@ -21,7 +21,7 @@ class SeriesWriter final : public Observer {
 
  private:
   std::filesystem::path file_;
-  std::unique_ptr<results::CsvWriter> csv_;
+  std::unique_ptr<contract::CsvWriter> csv_;
   long next_step_ = 0;  // the step the next record must have
 };
 

@@ -20,8 +20,8 @@
 
 #include "engine/io/vtk_writer.hpp"
 #include "engine/mesh/structured_mesher.hpp"
-#include "results/atomic_file.hpp"
-#include "results/records.hpp"
+#include "contract/atomic_file.hpp"
+#include "contract/records.hpp"
 
 namespace test_support {
 
@@ -43,7 +43,7 @@ struct SyntheticStudy {
 namespace synthetic_detail {
 
 inline void write_json(const std::filesystem::path& file, const nlohmann::json& j) {
-  results::write_file_atomically(file, j.dump(2) + "\n");
+  contract::write_file_atomically(file, j.dump(2) + "\n");
 }
 
 inline double p_in(double t) {  // SPEC §1 pulse, p0 = 500, period 0.8
@@ -183,14 +183,14 @@ inline SyntheticStudy write_synthetic_study(const std::filesystem::path& dir, co
     complete.push_back(c.name);
     complete_grades.push_back(c.grade);
 
-    // series.csv: the valve series (results::StepRecord), size.steps records over t in [0, 4].
+    // series.csv: the valve series (contract::StepRecord), size.steps records over t in [0, 4].
     {
-      results::CsvWriter w(cd / "series.csv", results::columns_of<results::StepRecord>());
+      contract::CsvWriter w(cd / "series.csv", contract::columns_of<contract::StepRecord>());
       for (int n = 1; n <= size.steps; ++n) {
         const double t = n * dt;
         const double th = theta(t, c.grade);
         const double q = 300 * (1 - 0.5 * s) * std::sin(2 * std::numbers::pi * t / 0.8);
-        results::StepRecord r;
+        contract::StepRecord r;
         r.step = n;
         r.t = t;
         r.p_in = p_in(t);
@@ -215,13 +215,13 @@ inline SyntheticStudy write_synthetic_study(const std::filesystem::path& dir, co
         r.F_y = 0.1;
         r.coupling_iterations = 3;
         r.multiplier_condition = 2.0;
-        w.append(results::row_of(r));
+        w.append(contract::row_of(r));
       }
       w.commit();
     }
     // sections.csv (a few steps of the last two cycles) and profiles.csv.
     {
-      results::CsvWriter w(cd / "sections.csv", results::columns_of<results::SectionRecord>());
+      contract::CsvWriter w(cd / "sections.csv", contract::columns_of<contract::SectionRecord>());
       for (int n = size.steps * 6 / 10; n <= size.steps; n += size.steps / 10)
         for (double x : {1.0, 2.5, 3.0, 3.5, 5.0}) {
           const std::vector<double> row{static_cast<double>(n), n * dt, x, 400.0, 500 * (1 - x / 6), 30.0, 1.2 - 0.1 * x, 1e4};
@@ -230,7 +230,7 @@ inline SyntheticStudy write_synthetic_study(const std::filesystem::path& dir, co
       w.commit();
     }
     {
-      results::CsvWriter w(cd / "profiles.csv", results::columns_of<results::ProfileRecord>());
+      contract::CsvWriter w(cd / "profiles.csv", contract::columns_of<contract::ProfileRecord>());
       for (double x : {1.0, 2.9 + 0.3 * s, 5.0})
         for (int j = 0; j <= 16; ++j) {
           const double y = -1 + j / 8.0;
@@ -243,7 +243,7 @@ inline SyntheticStudy write_synthetic_study(const std::filesystem::path& dir, co
     std::vector<int> steps;
     for (double ts : study.snapshot_times) steps.push_back(static_cast<int>(std::lround(ts / dt)));
     {
-      results::CsvWriter w(cd / "axis.csv", results::columns_of<results::AxisRecord>());
+      contract::CsvWriter w(cd / "axis.csv", contract::columns_of<contract::AxisRecord>());
       const int samples = static_cast<int>(std::lround(6.0 / (size.h / 2)));
       for (std::size_t k = 0; k < steps.size(); ++k)
         for (int i = 0; i <= samples; ++i) {
@@ -353,7 +353,7 @@ inline SyntheticStudy write_synthetic_study(const std::filesystem::path& dir, co
   write_json(dir / "summary.json", summary);
 
   // summary.csv
-  results::write_file_atomically(dir / "summary.csv", [&](std::ostream& out) {
+  contract::write_file_atomically(dir / "summary.csv", [&](std::ostream& out) {
     out << "case,grade,status,runtime_s";
     for (const auto& [key, units] : synthetic_keys()) out << "," << key;
     out << ",severity_tpg,severity_eoa,leakage_max,energy_residual_max,coupling_iterations_max,periodicity,reason\n";

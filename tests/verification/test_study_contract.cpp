@@ -14,8 +14,9 @@
 #include <sstream>
 #include <thread>
 
-#include "results/csv.hpp"
-#include "results/quantities.hpp"
+#include "contract/csv.hpp"
+#include "contract/quantities.hpp"
+#include "study/case_indices.hpp"
 #include "study/case_runner.hpp"
 #include "study/json_io.hpp"
 #include "study/protocol.hpp"
@@ -97,7 +98,7 @@ TEST_F(StudyContract, RunsEveryCaseAndPassesTheGuard) {
   ASSERT_EQ(summary.at("cases").size(), 3u);
   for (const json& c : summary.at("cases")) {
     EXPECT_EQ(c.at("status"), "complete") << c.dump();
-    for (const results::QuantityInfo& q : results::kQuantities) EXPECT_TRUE(c.at("quantities").contains(std::string(q.key))) << q.key;
+    for (const contract::QuantityInfo& q : contract::kQuantities) EXPECT_TRUE(c.at("quantities").contains(std::string(q.key))) << q.key;
     EXPECT_TRUE(c.at("severity").contains("tpg"));
     EXPECT_TRUE(c.at("quality").contains("energy_residual_max"));
   }
@@ -111,7 +112,7 @@ TEST_F(StudyContract, RunsEveryCaseAndPassesTheGuard) {
 
 TEST_F(StudyContract, SummaryCsvHasTheDocumentedColumns) {
   std::vector<std::string> expected{"case", "grade", "status", "runtime_s"};
-  for (const results::QuantityInfo& q : results::kQuantities) expected.emplace_back(q.key);
+  for (const contract::QuantityInfo& q : contract::kQuantities) expected.emplace_back(q.key);
   for (const char* k : {"severity_tpg", "severity_eoa", "leakage_max", "energy_residual_max", "coupling_iterations_max",
                         "periodicity", "reason"})
     expected.emplace_back(k);
@@ -136,7 +137,7 @@ TEST_F(StudyContract, EveryCaseFileReadsBackAsDocumented) {
     EXPECT_GT(status.at("runtime_s").get<double>(), 0.0);
     EXPECT_FALSE(fs::exists(folder / "checkpoint.bin"));  // removed once complete
 
-    const results::CsvTable series = results::read_csv(folder / "series.csv");
+    const contract::CsvTable series = contract::read_csv(folder / "series.csv");
     // The columns of docs/results.md "series.csv", in order.
     const std::vector<std::string> columns{"step", "t", "p_in", "theta", "omega", "tip_y", "contact", "Q_in", "Q_out",
                                            "Q_valve", "E_k", "E_s", "dEk_dt", "dEs_dt", "P_in", "P_out", "P_visc",
@@ -147,17 +148,17 @@ TEST_F(StudyContract, EveryCaseFileReadsBackAsDocumented) {
     const bool steady = spec.config.time.mode == TimeMode::steady;
     EXPECT_EQ(series.rows(), steady ? 2u : 200u);
 
-    const results::CsvTable sections = results::read_csv(folder / "sections.csv");
+    const contract::CsvTable sections = contract::read_csv(folder / "sections.csv");
     EXPECT_EQ(sections.names, (std::vector<std::string>{"step", "t", "x", "Q", "p_mean", "u_max", "a_jet", "energy_flux"}));
     const SectionPlan plan = plan_sections(spec.config);
     // The last cycle: steps 100..200 (101 steps) of every section; the steady state twice.
     EXPECT_EQ(sections.rows(), plan.x.size() * (steady ? 2u : 101u));
     for (std::size_t k = 0; k < plan.x.size(); ++k) EXPECT_EQ(sections.column("x")[k], plan.x[k]);
 
-    const results::CsvTable axis = results::read_csv(folder / "axis.csv");
+    const contract::CsvTable axis = contract::read_csv(folder / "axis.csv");
     EXPECT_EQ(axis.names, (std::vector<std::string>{"step", "t", "x", "ux", "p", "p_total"}));
     EXPECT_GT(axis.rows(), 0u);
-    const results::CsvTable profiles = results::read_csv(folder / "profiles.csv");
+    const contract::CsvTable profiles = contract::read_csv(folder / "profiles.csv");
     EXPECT_EQ(profiles.names, (std::vector<std::string>{"x", "t", "y", "ux", "uy", "p"}));
     // Three mirrored profiles of n points (2 n - 1 rows each), 4 samples per cell of h.
     const std::size_t n = (profiles.rows() / 3 + 1) / 2;
@@ -167,7 +168,7 @@ TEST_F(StudyContract, EveryCaseFileReadsBackAsDocumented) {
 
     const json indices = read_json_file(folder / "indices.json");
     EXPECT_EQ(indices.at("case"), spec.name);
-    for (const results::QuantityInfo& q : results::kQuantities) {
+    for (const contract::QuantityInfo& q : contract::kQuantities) {
       const json& entry = indices.at("quantities").at(std::string(q.key));
       EXPECT_EQ(entry.at("unit"), std::string(q.unit)) << q.key;
       EXPECT_TRUE(entry.contains("clinical") && entry.contains("minus") && entry.contains("plus")) << q.key;
@@ -258,4 +259,46 @@ TEST(StudyLimits, AWallTimeLimitFailsTheCaseWithItsReason) {
   const json status = read_json_file(folder / "status.json");
   EXPECT_EQ(status.at("status"), "failed");
   EXPECT_EQ(status.at("reason"), outcome.reason);
+}
+
+// time.periodicity: the run ends at the first cycle k >= min_cycles whose compared indices differ
+// from cycle k - 1's by at most the tolerance, or after time.cycles. Checked on the files: every
+// earlier cycle j (min_cycles <= j < k) changed by more than the tolerance, cycle k by at most it
+// (a loose tolerance: the flow from rest settles within 4 cycles of the short pulse); a tolerance
+// no run meets runs all cycles. indices.json reports the cycles and the change reached.
+TEST(StudyPeriodicity, ACaseStopsAtTheFirstCycleThatAgreesWithTheOneBefore) {
+  for (const double tolerance : {0.5, 1e-12}) {
+    json protocol = short_pulse_protocol();
+    protocol["cases"] = json::array({protocol["cases"][1]});
+    protocol["cases"][0]["time"] = {{"cycles", 4}, {"periodicity", tolerance}, {"min_cycles", 2}};
+    protocol.erase("checks");
+    const Protocol p = parse_protocol(protocol, "periodic");
+    const CaseSpec& spec = p.cases[0];
+    const fs::path folder = fresh_folder("periodic");
+    const CaseOutcome outcome = run_case({spec, folder});
+    ASSERT_TRUE(outcome.complete) << outcome.reason;
+    const json indices = read_json_file(folder / "indices.json");
+    const long cycles = indices.at("cycles").get<long>();
+    const double change = indices.at("quality").at("cycle_change").get<double>();
+    SCOPED_TRACE("tolerance " + std::to_string(tolerance) + ": " + std::to_string(cycles) + " cycles, change " +
+                 std::to_string(change));
+    const contract::CsvTable sections = contract::read_csv(folder / "sections.csv");
+    const contract::CsvTable series = contract::read_csv(folder / "series.csv");
+    EXPECT_EQ(series.rows(), static_cast<std::size_t>(100 * cycles));
+    const SectionPlan plan = plan_sections(spec.config);
+    for (long j = 2; j < cycles; ++j) {
+      const double earlier = cycle_change(compute_indices(spec.config, plan, sections, series, 0.1 * (j - 1)),
+                                          compute_indices(spec.config, plan, sections, series, 0.1 * j));
+      EXPECT_GT(earlier, tolerance) << "cycle " << j << " already agreed with the one before";
+    }
+    EXPECT_EQ(indices.at("quality").at("periodic").get<bool>(), change <= tolerance);
+    if (tolerance == 0.5) {
+      EXPECT_LT(cycles, 4);
+      EXPECT_LE(change, tolerance);
+    } else {
+      EXPECT_EQ(cycles, 4);
+    }
+    EXPECT_NEAR(indices.at("last_cycle").at("end").get<double>(), 0.1 * cycles, 1e-9);
+    fs::remove_all(folder);
+  }
 }

@@ -1,7 +1,7 @@
 // The seams between components, checked on the sources themselves (docs/architecture.md):
-// study/ reaches the engine through its entry headers only; reports/ and results/ include no
+// study/ reaches the engine through its entry headers only; reports/ and contract/ include no
 // solver code; no file of study/ or reports/ finds a column of a result file by a string literal
-// (columns are found by record member, results/records.hpp, so a column name is spelled once).
+// (columns are found by record member, contract/records.hpp, so a column name is spelled once).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -55,15 +55,15 @@ TEST(Seams, StudyReachesTheEngineThroughItsEntryHeadersOnly) {
 }
 
 TEST(Seams, ReportsAndResultsLinkNoSolver) {
-  for (const char* folder : {"reports", "results"})
+  for (const char* folder : {"reports", "contract"})
     for (const fs::path& file : sources_of(folder))
       for (const std::string& header : includes_of(file)) {
         EXPECT_NE(header.rfind("engine/", 0), 0u) << file << " includes " << header;
         EXPECT_NE(header.rfind("study/", 0), 0u) << file << " includes " << header;
       }
-  for (const fs::path& file : sources_of("results"))
+  for (const fs::path& file : sources_of("contract"))
     for (const std::string& header : includes_of(file))
-      EXPECT_EQ(header.rfind("results/", 0), 0u) << file << " includes " << header;
+      EXPECT_EQ(header.rfind("contract/", 0), 0u) << file << " includes " << header;
 }
 
 TEST(Seams, NoResultFileColumnIsLookedUpByItsSpelling) {

@@ -14,8 +14,8 @@
 #include <thread>
 #include <vector>
 
-#include "results/atomic_file.hpp"
-#include "results/error.hpp"
+#include "contract/atomic_file.hpp"
+#include "contract/error.hpp"
 
 namespace {
 
@@ -50,21 +50,21 @@ class AtomicFile : public ::testing::Test {
 
 TEST_F(AtomicFile, WritesContentAndLeavesNoTemporary) {
   const fs::path file = folder_ / "out.txt";
-  results::write_file_atomically(file, [](std::ostream& out) { out << "hello\n"; });
+  contract::write_file_atomically(file, [](std::ostream& out) { out << "hello\n"; });
   EXPECT_EQ(read(file), "hello\n");
   EXPECT_EQ(entries(folder_), std::set<std::string>{"out.txt"});
 }
 
 TEST_F(AtomicFile, CreatesMissingParentFolders) {
   const fs::path file = folder_ / "a" / "b" / "c" / "out.txt";
-  results::write_file_atomically(file, [](std::ostream& out) { out << "deep"; });
+  contract::write_file_atomically(file, [](std::ostream& out) { out << "deep"; });
   EXPECT_EQ(read(file), "deep");
 }
 
 TEST_F(AtomicFile, ReplacesExistingContent) {
   const fs::path file = folder_ / "out.txt";
   write_plain(file, "old content that is longer than the new one");
-  results::write_file_atomically(file, [](std::ostream& out) { out << "new"; });
+  contract::write_file_atomically(file, [](std::ostream& out) { out << "new"; });
   EXPECT_EQ(read(file), "new");
   EXPECT_EQ(entries(folder_), std::set<std::string>{"out.txt"});
 }
@@ -73,7 +73,7 @@ TEST_F(AtomicFile, BinaryModeKeepsEveryByte) {
   const fs::path file = folder_ / "out.bin";
   std::string bytes;
   for (int value = 0; value < 256; ++value) bytes += static_cast<char>(value);
-  results::write_file_atomically(file, [&](std::ostream& out) { out.write(bytes.data(), bytes.size()); }, true);
+  contract::write_file_atomically(file, [&](std::ostream& out) { out.write(bytes.data(), bytes.size()); }, true);
   EXPECT_EQ(read(file), bytes);
 }
 
@@ -85,15 +85,15 @@ TEST_F(AtomicFile, WriterThrowingMidwayKeepsOldContentAndRemovesTemporary) {
     out << std::string(1 << 20, 'x');
     throw std::runtime_error("writer gave up");
   };
-  EXPECT_THROW(results::write_file_atomically(file, throwing_writer), std::runtime_error);
+  EXPECT_THROW(contract::write_file_atomically(file, throwing_writer), std::runtime_error);
   EXPECT_EQ(read(file), "old");
   EXPECT_EQ(entries(folder_), std::set<std::string>{"out.txt"});
 }
 
 TEST_F(AtomicFile, WriterExceptionPropagatesUnchanged) {
   const fs::path file = folder_ / "out.txt";
-  const auto writer = [](std::ostream&) { throw results::Error("field p = 3 values: expected 4"); };
-  EXPECT_THROW(results::write_file_atomically(file, writer), results::Error);
+  const auto writer = [](std::ostream&) { throw contract::Error("field p = 3 values: expected 4"); };
+  EXPECT_THROW(contract::write_file_atomically(file, writer), contract::Error);
   EXPECT_FALSE(fs::exists(file));
   EXPECT_TRUE(entries(folder_).empty());
 }
@@ -106,9 +106,9 @@ TEST_F(AtomicFile, FailedStreamStateIsAnErrorAndKeepsOldContent) {
     out.setstate(std::ios::badbit);  // what a failed write() leaves behind
   };
   try {
-    results::write_file_atomically(file, writer);
+    contract::write_file_atomically(file, writer);
     FAIL() << "a bad stream must not be committed";
-  } catch (const results::Error& error) {
+  } catch (const contract::Error& error) {
     EXPECT_NE(std::string(error.what()).find(file.string()), std::string::npos) << error.what();
   }
   EXPECT_EQ(read(file), "old");
@@ -119,9 +119,9 @@ TEST_F(AtomicFile, ParentThatIsAFileIsAnErrorNamingTheFile) {
   write_plain(folder_ / "not_a_folder", "x");
   const fs::path file = folder_ / "not_a_folder" / "out.txt";
   try {
-    results::write_file_atomically(file, [](std::ostream& out) { out << "x"; });
-    FAIL() << "expected results::Error";
-  } catch (const results::Error& error) {
+    contract::write_file_atomically(file, [](std::ostream& out) { out << "x"; });
+    FAIL() << "expected contract::Error";
+  } catch (const contract::Error& error) {
     EXPECT_NE(std::string(error.what()).find(file.string()), std::string::npos) << error.what();
   }
 }
@@ -130,9 +130,9 @@ TEST_F(AtomicFile, RenameOntoAFolderFailsAndRemovesTemporary) {
   const fs::path file = folder_ / "occupied";
   fs::create_directories(file / "inside");
   try {
-    results::write_file_atomically(file, [](std::ostream& out) { out << "x"; });
-    FAIL() << "expected results::Error";
-  } catch (const results::Error& error) {
+    contract::write_file_atomically(file, [](std::ostream& out) { out << "x"; });
+    FAIL() << "expected contract::Error";
+  } catch (const contract::Error& error) {
     const std::string message = error.what();
     EXPECT_NE(message.find(file.string()), std::string::npos) << message;
     EXPECT_NE(message.find("rename"), std::string::npos) << message;
@@ -153,7 +153,7 @@ TEST_F(AtomicFile, ConcurrentWritersNeverMixContent) {
   const auto is_one_content = [&](const std::string& text) {
     return std::find(contents.begin(), contents.end(), text) != contents.end();
   };
-  results::write_file_atomically(file, [&](std::ostream& out) { out << contents[0]; });
+  contract::write_file_atomically(file, [&](std::ostream& out) { out << contents[0]; });
 
   // A reader running alongside must only ever see a complete content.
   std::atomic<bool> writing{true};
@@ -170,8 +170,8 @@ TEST_F(AtomicFile, ConcurrentWritersNeverMixContent) {
     workers.emplace_back([&, thread] {
       for (int write = 0; write < writes_per_thread; ++write) {
         try {
-          results::write_file_atomically(file, [&](std::ostream& out) { out << contents[thread]; });
-        } catch (const results::Error&) {
+          contract::write_file_atomically(file, [&](std::ostream& out) { out << contents[thread]; });
+        } catch (const contract::Error&) {
           ++failed_writes;
         }
       }

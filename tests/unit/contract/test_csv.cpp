@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "results/csv.hpp"
-#include "results/error.hpp"
+#include "contract/csv.hpp"
+#include "contract/error.hpp"
 
 namespace {
 
@@ -53,11 +53,11 @@ class CsvWriterTest : public ::testing::Test {
   fs::path folder_;
 };
 
-const std::vector<results::CsvColumn> pressure_columns{{"time", "s"}, {"pressure", "dyn/cm^2"}, {"ratio", "1"}};
+const std::vector<contract::CsvColumn> pressure_columns{{"time", "s"}, {"pressure", "dyn/cm^2"}, {"ratio", "1"}};
 
 TEST_F(CsvWriterTest, WritesHeaderWithUnits) {
   const fs::path file = folder_ / "series.csv";
-  results::CsvWriter writer(file, pressure_columns);
+  contract::CsvWriter writer(file, pressure_columns);
   EXPECT_EQ(writer.columns().size(), 3u);
   writer.commit();
   EXPECT_EQ(read_text(file), "time [s],pressure [dyn/cm^2],ratio [1]\n");
@@ -78,7 +78,7 @@ TEST_F(CsvWriterTest, DoublesRoundTripBitExactThroughStrtod) {
                            -std::numeric_limits<double>::max(),
                            std::nextafter(1.0, 2.0)};
   const fs::path file = folder_ / "numbers.csv";
-  results::CsvWriter writer(file, {{"value", "1"}});
+  contract::CsvWriter writer(file, {{"value", "1"}});
   for (const double value : values) writer.append(std::span<const double>(&value, 1));
   writer.commit();
 
@@ -100,7 +100,7 @@ TEST_F(CsvWriterTest, DoublesRoundTripBitExactThroughStrtod) {
 
 TEST_F(CsvWriterTest, NonFiniteValuesAreSpelledForStrtod) {
   const fs::path file = folder_ / "non_finite.csv";
-  results::CsvWriter writer(file, {{"a", "1"}, {"b", "1"}, {"c", "1"}, {"d", "1"}});
+  contract::CsvWriter writer(file, {{"a", "1"}, {"b", "1"}, {"c", "1"}, {"d", "1"}});
   const double row[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
                         -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::quiet_NaN()};
   writer.append(row);
@@ -117,7 +117,7 @@ TEST_F(CsvWriterTest, NonFiniteValuesAreSpelledForStrtod) {
 TEST_F(CsvWriterTest, PartialFileUntilCommit) {
   const fs::path file = folder_ / "series.csv";
   const fs::path partial = folder_ / "series.csv.partial";
-  results::CsvWriter writer(file, pressure_columns);
+  contract::CsvWriter writer(file, pressure_columns);
   const double row[] = {0.0, 80.0, 0.5};
   writer.append(row);
   EXPECT_TRUE(fs::exists(partial));
@@ -131,7 +131,7 @@ TEST_F(CsvWriterTest, PartialFileUntilCommit) {
 TEST_F(CsvWriterTest, UncommittedSeriesStaysPartial) {
   const fs::path file = folder_ / "series.csv";
   {
-    results::CsvWriter writer(file, pressure_columns);
+    contract::CsvWriter writer(file, pressure_columns);
     const double row[] = {0.25, 1.0, 2.0};
     writer.append(row);
   }
@@ -142,7 +142,7 @@ TEST_F(CsvWriterTest, UncommittedSeriesStaysPartial) {
 TEST_F(CsvWriterTest, CommitReplacesAnOlderSeries) {
   const fs::path file = folder_ / "series.csv";
   std::ofstream(file) << "old\n";
-  results::CsvWriter writer(file, {{"t", "s"}});
+  contract::CsvWriter writer(file, {{"t", "s"}});
   EXPECT_EQ(read_text(file), "old\n") << "the committed file is untouched until commit()";
   writer.commit();
   EXPECT_EQ(read_text(file), "t [s]\n");
@@ -150,28 +150,28 @@ TEST_F(CsvWriterTest, CommitReplacesAnOlderSeries) {
 
 TEST_F(CsvWriterTest, WrongRowLengthIsInvalidInput) {
   const fs::path file = folder_ / "series.csv";
-  results::CsvWriter writer(file, pressure_columns);
+  contract::CsvWriter writer(file, pressure_columns);
   const double short_row[] = {1.0, 2.0};
   const double long_row[] = {1.0, 2.0, 3.0, 4.0};
-  EXPECT_THROW(writer.append(short_row), results::Error);
-  EXPECT_THROW(writer.append(long_row), results::Error);
+  EXPECT_THROW(writer.append(short_row), contract::Error);
+  EXPECT_THROW(writer.append(long_row), contract::Error);
   writer.commit();
   EXPECT_EQ(lines_of(read_text(file)).size(), 1u) << "a rejected row writes nothing";
 }
 
 TEST_F(CsvWriterTest, AppendOrCommitAfterCommitIsAnError) {
   const fs::path file = folder_ / "series.csv";
-  results::CsvWriter writer(file, {{"t", "s"}});
+  contract::CsvWriter writer(file, {{"t", "s"}});
   writer.commit();
   const double row[] = {1.0};
-  EXPECT_THROW(writer.append(row), results::Error);
-  EXPECT_THROW(writer.commit(), results::Error);
+  EXPECT_THROW(writer.append(row), contract::Error);
+  EXPECT_THROW(writer.commit(), contract::Error);
   EXPECT_EQ(read_text(file), "t [s]\n");
 }
 
 TEST_F(CsvWriterTest, RejectsBadColumns) {
   const fs::path file = folder_ / "series.csv";
-  const std::vector<std::vector<results::CsvColumn>> bad{
+  const std::vector<std::vector<contract::CsvColumn>> bad{
       {},                                   // no column
       {{"", "s"}},                          // empty name
       {{"wall shear", "dyn/cm^2"}},         // space
@@ -183,31 +183,31 @@ TEST_F(CsvWriterTest, RejectsBadColumns) {
       {{"t", "s"}, {"t", "ms"}},            // repeated name
   };
   for (const auto& columns : bad) {
-    EXPECT_THROW((void)results::CsvWriter(file, columns), results::Error)
+    EXPECT_THROW((void)contract::CsvWriter(file, columns), contract::Error)
         << (columns.empty() ? std::string("(none)") : columns.front().name);
   }
   EXPECT_FALSE(fs::exists(folder_ / "series.csv.partial")) << "validation happens before any file is made";
-  EXPECT_NO_THROW((void)results::CsvWriter(file, {{"Q_2", "ml/s"}, {"x9", "1"}}));
+  EXPECT_NO_THROW((void)contract::CsvWriter(file, {{"Q_2", "ml/s"}, {"x9", "1"}}));
 }
 
 TEST_F(CsvWriterTest, CreatesParentFolders) {
   const fs::path file = folder_ / "run" / "series" / "flow.csv";
-  results::CsvWriter writer(file, {{"t", "s"}});
+  contract::CsvWriter writer(file, {{"t", "s"}});
   writer.commit();
   EXPECT_EQ(read_text(file), "t [s]\n");
 }
 
 TEST_F(CsvWriterTest, UnwritableLocationIsAnError) {
   std::ofstream(folder_ / "blocker") << "x";
-  EXPECT_THROW((void)results::CsvWriter(folder_ / "blocker" / "flow.csv", {{"t", "s"}}), results::Error);
+  EXPECT_THROW((void)contract::CsvWriter(folder_ / "blocker" / "flow.csv", {{"t", "s"}}), contract::Error);
 }
 
 // --- resume after a restart (CsvMode::resume) ---
 
-const std::vector<results::CsvColumn> step_columns{{"step", "1"}, {"t", "s"}, {"value", "1"}};
+const std::vector<contract::CsvColumn> step_columns{{"step", "1"}, {"t", "s"}, {"value", "1"}};
 
 // Steps 1..last of a series whose values are not round in decimal.
-void append_steps(results::CsvWriter& writer, long first, long last) {
+void append_steps(contract::CsvWriter& writer, long first, long last) {
   for (long n = first; n <= last; ++n) {
     const double row[] = {static_cast<double>(n), n * 1e-3, 1.0 / (3.0 + n)};
     writer.append(row);
@@ -217,12 +217,12 @@ void append_steps(results::CsvWriter& writer, long first, long last) {
 TEST_F(CsvWriterTest, ResumeKeepsRowsUpToTheRestartStepAndEqualsAnUninterruptedSeries) {
   const fs::path reference = folder_ / "reference.csv", file = folder_ / "series.csv";
   {
-    results::CsvWriter writer(reference, step_columns);
+    contract::CsvWriter writer(reference, step_columns);
     append_steps(writer, 1, 10);
     writer.commit();
   }
   {
-    results::CsvWriter killed(file, step_columns);
+    contract::CsvWriter killed(file, step_columns);
     append_steps(killed, 1, 7);  // the checkpoint was written after step 4, the kill came after 7
   }
   // Each appended row reaches the file at once: nothing is lost in a stream buffer.
@@ -232,7 +232,7 @@ TEST_F(CsvWriterTest, ResumeKeepsRowsUpToTheRestartStepAndEqualsAnUninterruptedS
     torn << "8,0.008,0.09";  // the kill came while writing the row of step 8
   }
   {
-    results::CsvWriter resumed(file, step_columns, results::CsvMode::resume, 4);
+    contract::CsvWriter resumed(file, step_columns, contract::CsvMode::resume, 4);
     EXPECT_EQ(lines_of(read_text(folder_ / "series.csv.partial")).size(), 5u);  // header + steps 1..4
     append_steps(resumed, 5, 10);
     resumed.commit();
@@ -243,13 +243,13 @@ TEST_F(CsvWriterTest, ResumeKeepsRowsUpToTheRestartStepAndEqualsAnUninterruptedS
 TEST_F(CsvWriterTest, ResumeRefusesAnotherHeader) {
   const fs::path file = folder_ / "series.csv";
   {
-    results::CsvWriter killed(file, step_columns);
+    contract::CsvWriter killed(file, step_columns);
     append_steps(killed, 1, 3);
   }
   try {
-    results::CsvWriter resumed(file, {{"step", "1"}, {"t", "ms"}, {"value", "1"}}, results::CsvMode::resume, 2);
+    contract::CsvWriter resumed(file, {{"step", "1"}, {"t", "ms"}, {"value", "1"}}, contract::CsvMode::resume, 2);
     FAIL() << "accepted";
-  } catch (const results::Error& e) {
+  } catch (const contract::Error& e) {
     const std::string message = e.what();
     EXPECT_NE(message.find("header"), std::string::npos) << message;
     EXPECT_NE(message.find("series.csv.partial"), std::string::npos) << message;
@@ -260,19 +260,19 @@ TEST_F(CsvWriterTest, ResumeRefusesAnotherHeader) {
 
 TEST_F(CsvWriterTest, ResumeNeedsThePartialFileAndTheRestartRow) {
   const fs::path file = folder_ / "series.csv";
-  EXPECT_THROW(results::CsvWriter(file, step_columns, results::CsvMode::resume, 1), results::Error);  // no .partial
+  EXPECT_THROW(contract::CsvWriter(file, step_columns, contract::CsvMode::resume, 1), contract::Error);  // no .partial
   {
-    results::CsvWriter killed(file, step_columns);
+    contract::CsvWriter killed(file, step_columns);
     append_steps(killed, 1, 3);
   }
   try {
-    results::CsvWriter resumed(file, step_columns, results::CsvMode::resume, 5);  // rows end at step 3
+    contract::CsvWriter resumed(file, step_columns, contract::CsvMode::resume, 5);  // rows end at step 3
     FAIL() << "accepted";
-  } catch (const results::Error& e) {
+  } catch (const contract::Error& e) {
     EXPECT_NE(std::string(e.what()).find("has no record at 5"), std::string::npos) << e.what();
   }
   std::ofstream(folder_ / "series.csv.partial", std::ios::app) << "x,1,2\n";
-  EXPECT_THROW(results::CsvWriter(file, step_columns, results::CsvMode::resume, 3), results::Error);  // "x": not a number
+  EXPECT_THROW(contract::CsvWriter(file, step_columns, contract::CsvMode::resume, 3), contract::Error);  // "x": not a number
 }
 
 }  // namespace

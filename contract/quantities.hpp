@@ -5,7 +5,7 @@
 #include <array>
 #include <string_view>
 
-namespace results {
+namespace contract {
 
 struct QuantityInfo {
   std::string_view key;
@@ -50,4 +50,4 @@ inline const QuantityInfo* find_quantity(std::string_view key) {
   return nullptr;
 }
 
-}  // namespace results
+}  // namespace contract

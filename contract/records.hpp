@@ -1,0 +1,103 @@
+#pragma once
+// The records the result files hold, one struct per file row (docs/results.md):
+//   StepRecord     series.csv    one per time step of a run (the engine emits it every step)
+//   SectionRecord  sections.csv  one per section and recorded step (the study's sections)
+//   AxisRecord     axis.csv      one per axis point at the snapshot steps
+//   ProfileRecord  profiles.csv  one per profile point (V, VC, A at peak valve flow)
+// and their column tables. Units are the engine's CGS (cm, g, s), per unit depth where 2D.
+#include <limits>
+#include <span>
+
+#include "contract/csv.hpp"
+#include "contract/record_fields.hpp"
+
+namespace contract {
+
+inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+
+// Wall time of one step by phase [s]; measured, so never part of a file that must reproduce.
+struct PhaseSeconds {
+  double assembly = 0;       // matrices and right-hand sides
+  double factorisation = 0;  // LU factorisations
+  double solve = 0;          // direct and Krylov solves
+  double coupling = 0;       // the whole coupled step (fluid + structure + coupling iterations)
+};
+
+// What one time step did. Structure fields are NaN (and contact 0) without a structure.
+struct StepRecord {
+  long step = 0;
+  double t = 0;                        // [s]
+  double p_in = 0;                     // inlet pressure [dyn/cm^2]
+  double theta = kNoValue;             // leaflet angle, 90 = closed [deg]
+  double omega = kNoValue;             // leaflet angular velocity, counter-clockwise [rad/s]
+  double tip_y = kNoValue;             // tip ordinate [cm]
+  int contact = 0;                     // 0 free, 1 at the opening stop, 2 at the closing stop
+  double Q_in = 0, Q_out = 0;          // flow rates in through the inlet, out through the outlet [cm^2/s]
+  double Q_valve = kNoValue;           // flow rate through the section at the hinge [cm^2/s]
+  double E_k = 0, E_s = 0;             // kinetic energy of fluid and structure [erg/cm]
+  double dEk_dt = 0, dEs_dt = 0;       // their rates [erg/(s cm)]
+  double P_in = 0, P_out = 0;          // mechanical power in through the inlet, out through the outlet
+  double P_visc = 0;                   // viscous dissipation
+  double P_valve = 0;                  // power given by the fluid to the structure
+  double D_time = 0, D_pstab = 0, D_supg = 0, D_backflow = 0;  // numerical dissipation by source
+  double D_struct = 0;                 // the structure scheme's numerical dissipation
+  double P_clamp = 0;                  // kinetic energy removed by the stops, per unit time
+  double P_num = 0;                    // what the named terms leave unexplained (zero to solver precision)
+  double leakage = 0;                  // D_pstab / (p_in Q_in)
+  double moment = 0;                   // fluid moment on the leaflet about the hinge [dyn]
+  double F_x = 0, F_y = 0;             // fluid force on the leaflet [dyn/cm]
+  int coupling_iterations = 0;
+  double multiplier_condition = 0;     // cond(K K^T) of the multiplier block
+  PhaseSeconds seconds;                // not written to series.csv
+};
+
+struct SectionRecord {
+  long step = 0;
+  double t = 0, x = 0;
+  double Q = 0, p_mean = 0, u_max = 0, a_jet = 0, energy_flux = 0;
+};
+
+struct AxisRecord {
+  long step = 0;
+  double t = 0, x = 0, ux = 0, p = 0, p_total = 0;
+};
+
+struct ProfileRecord {
+  double x = 0, t = 0, y = 0, ux = 0, uy = 0, p = 0;
+};
+
+std::span<const Field<StepRecord>> series_fields();
+std::span<const Field<SectionRecord>> section_fields();
+std::span<const Field<AxisRecord>> axis_fields();
+std::span<const Field<ProfileRecord>> profile_fields();
+
+// The field table of each record type, for generic code.
+template <class Record> std::span<const Field<Record>> fields_of();
+template <> inline std::span<const Field<StepRecord>> fields_of<StepRecord>() { return series_fields(); }
+template <> inline std::span<const Field<SectionRecord>> fields_of<SectionRecord>() { return section_fields(); }
+template <> inline std::span<const Field<AxisRecord>> fields_of<AxisRecord>() { return axis_fields(); }
+template <> inline std::span<const Field<ProfileRecord>> fields_of<ProfileRecord>() { return profile_fields(); }
+
+// The column name of a record member: column_of(&StepRecord::P_visc) == "P_visc".
+template <class Record, class T>
+std::string_view column_of(T Record::*member) {
+  return column_name(fields_of<Record>(), member);
+}
+
+// The column of a file read back, by record member: column(series, &StepRecord::t).
+template <class Record, class T>
+const std::vector<double>& column(const CsvTable& table, T Record::*member) {
+  return table.column(column_of(member));
+}
+
+// The file's columns and one row of a record, in the table's order.
+template <class Record>
+std::vector<CsvColumn> columns_of() {
+  return csv_columns(fields_of<Record>());
+}
+template <class Record>
+std::vector<double> row_of(const Record& record) {
+  return csv_row(fields_of<Record>(), record);
+}
+
+}  // namespace contract
