@@ -15,7 +15,7 @@ struct QuantityInfo {
   std::string_view group;     // table section
 };
 
-inline constexpr std::array<QuantityInfo, 26> kQuantities{{
+inline constexpr std::array<QuantityInfo, 27> kQuantities{{
     {"el_true", "dyn/cm^2", "mmHg", "true energy loss (energy flux V → A per ejected volume)", "truth"},
     {"dissipation_cycle", "erg/cm", "", "viscous dissipation over the last cycle, whole domain", "truth"},
     {"tpg_catheter_mean", "dyn/cm^2", "mmHg", "catheter TPG p_V − p_VC, ejection mean", "pressure gradients"},
@@ -37,6 +37,7 @@ inline constexpr std::array<QuantityInfo, 26> kQuantities{{
     {"pressure_recovery_theory", "dyn/cm^2", "mmHg", "Garcia 2003 theory ρ V_VC² r (1 − r)", "energy loss"},
     {"v_vc_peak", "cm/s", "m/s", "peak jet velocity at the vena contracta", "jet"},
     {"v_v_peak", "cm/s", "m/s", "peak ventricle-section velocity", "jet"},
+    {"dvi", "1", "", "Doppler velocity index V_V / V_VC (ejection peaks)", "jet"},
     {"vc_x", "cm", "", "vena contracta position", "jet"},
     {"forward_volume", "cm^2", "", "forward volume through the valve, last cycle", "flow"},
     {"backward_volume", "cm^2", "", "backward volume through the valve, last cycle", "flow"},

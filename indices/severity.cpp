@@ -50,6 +50,19 @@ AreaSeverity classify_area(double eoa_cm2, double peak_jet_velocity_m_per_s) {
   return result;
 }
 
+AreaSeverity classify_velocity_ratio(double ratio) {
+  checks::require_positive("classify_velocity_ratio", "ratio", ratio);
+  AreaSeverity result;
+  if (ratio > mild_velocity_ratio) {
+    result.grade = AreaClass::mild;
+  } else if (ratio >= severe_velocity_ratio) {
+    result.grade = AreaClass::moderate;
+  } else {
+    result.grade = AreaClass::severe;
+  }
+  return result;
+}
+
 std::string to_string(GradientClass grade) {
   switch (grade) {
     case GradientClass::not_applicable: return "n/a";

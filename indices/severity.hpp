@@ -34,6 +34,16 @@ GradientSeverity classify_gradient(double tpg_mmHg, double peak_jet_velocity_m_p
 // severe (<= 1); not_applicable below 1 m/s. Throws for a non-positive area or a negative velocity.
 AreaSeverity classify_area(double eoa_cm2, double peak_jet_velocity_m_per_s);
 
+// Scale-free classes, dimensionless, so they apply at any scale (the paper's case too): the
+// Doppler velocity index DVI = V_LVOT / V_jet, EACVI/ASE 2017 (Baumgartner, JASE 30:372;
+// INDICES-REFERENCE A6, [V]): mild > 0.50, moderate [0.25, 0.50], severe < 0.25. By continuity
+// the effective area ratio EOA / A_LVOT is the same number, and takes the same bands.
+inline constexpr double mild_velocity_ratio = 0.50;    // above: mild
+inline constexpr double severe_velocity_ratio = 0.25;  // below: severe
+// A velocity (or area) ratio in (0, inf) -> mild / moderate / severe (never n/a). Throws for a
+// non-positive or non-finite ratio.
+AreaSeverity classify_velocity_ratio(double ratio);
+
 // "n/a", "not significant", "significant", "severe".
 std::string to_string(GradientClass grade);
 // "n/a", "mild", "moderate", "severe".

@@ -136,7 +136,9 @@ std::string scale_note(const StudyData& study) {
                   std::to_string(total - applied) + " of " + std::to_string(total) +
                   " case indices; the study gives the reason (indices.json severity):<ul>";
   for (const auto& r : reasons) h += "<li>" + esc(r) + "</li>";
-  return h + "</ul>Read the rankings, ratios and dimensionless forms instead.</div>\n";
+  return h + "</ul>Read the rankings, ratios and dimensionless forms instead, and the scale-free classes (velocity "
+             "ratio V_V/V_VC and true EOA / A_V; EACVI/ASE 2017 bands: mild &gt; 0.50, moderate 0.25–0.50, severe "
+             "&lt; 0.25), which apply at any scale.</div>\n";
 }
 
 }  // namespace
@@ -218,8 +220,12 @@ std::string index_page(const StudyData& study, const StudyFigures& figures, cons
     b += "</tr>\n";
   }
   b += "<tr class=\"group\"><th colspan=\"" + std::to_string(cols.size() + 2) + "\">severity class (or n/a and why)</th></tr>\n";
-  for (const char* k : {"tpg", "eoa"}) {
-    b += std::string("<tr><td>") + (std::string(k) == "tpg" ? "TPG severity" : "EOA severity") + "</td><td></td>";
+  const std::pair<const char*, const char*> classes[] = {{"tpg", "TPG severity"},
+                                                         {"eoa", "EOA severity"},
+                                                         {"dvi", "velocity ratio V_V/V_VC (scale-free)"},
+                                                         {"eoa_ratio", "true EOA / A_V (scale-free)"}};
+  for (const auto& [k, label] : classes) {
+    b += std::string("<tr><td>") + label + "</td><td></td>";
     for (const CaseData* c : cols) b += c->complete() ? severity_cell(severity_of(*c), k) : "<td class=\"muted\">—</td>";
     b += "</tr>\n";
   }

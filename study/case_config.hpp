@@ -15,6 +15,9 @@ struct GeometryConfig {
   double length{}, height{};  // channel length, half-channel height [cm]
   bool sinus{};               // the aortic-sinus bulge of Test 2 (SPEC §5)
   double sinus_start{}, sinus_length{}, sinus_amplitude{};  // x_s, l_s [cm], a [1]
+  // The aorta's size: the half height downstream, reached from `height` by a smooth (cosine)
+  // change over [aorta_start, aorta_start + aorta_transition].
+  double aorta_height{}, aorta_start{}, aorta_transition{};
   bool operator==(const GeometryConfig&) const = default;
 };
 
@@ -32,13 +35,20 @@ struct FluidConfig {
   bool operator==(const FluidConfig&) const = default;
 };
 
-enum class InletKind { paper_pulse, constant };
+// paper_pulse: the pressure of SPEC §1; constant: a constant pressure; ejection_flow: a prescribed
+// flow rate (engine/fluid/ejection_pulse.hpp), the cases then compared at equal flow.
+enum class InletKind { paper_pulse, constant, ejection_flow };
+
+// Periodic inlets (period t4): the pulse and the ejection flow.
+inline bool periodic(InletKind kind) { return kind != InletKind::constant; }
 
 struct InletConfig {
   InletKind kind{};
   double p0{};                   // pulse amplitude [dyn/cm^2]
   double t1{}, t2{}, t3{}, t4{}; // pulse phases [s]; t4 is the period
   double pressure{};             // constant inlet pressure [dyn/cm^2]
+  double stroke_volume{}, ejection_time{};  // ejection_flow: forward volume [cm^2, full channel], its time [s]
+  double closing_volume{}, closing_time{};  // ejection_flow: the closing backflow's volume and time
   double outlet_pressure{};      // [dyn/cm^2]
   bool operator==(const InletConfig&) const = default;
 };

@@ -162,6 +162,7 @@ std::map<std::string, double> section_quantities(const CaseConfig& config, const
                                           [&] { return indices::pressure_recovery_theory(rho, v_rms, r); });
   q["v_vc_peak"] = indices::ejection_peak(d.peak_velocity, ejection);
   q["v_v_peak"] = indices::ejection_peak(v.peak_velocity, ejection);
+  q["dvi"] = q["v_v_peak"] / q["v_vc_peak"];
   q["vc_x"] = plan.x[c.vena_contracta];
   // The true energy loss: mechanical energy flux V -> A over ejection per ejected volume.
   const double ejected = indices::ejection_integral(valve_flow, ejection);
@@ -282,6 +283,13 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
   } else {
     severity["eoa"] = {{"class", "n/a"}, {"reason", "no Doppler EOA"}};
   }
+  // The scale-free classes: the velocity ratio and the true effective area over the upstream area.
+  const auto ratio_class = [&](double ratio, const char* what) -> json {
+    if (!(std::isfinite(ratio) && ratio > 0)) return {{"class", "n/a"}, {"reason", std::string("no ") + what}};
+    return {{"class", indices::to_string(indices::classify_velocity_ratio(ratio).grade)}, {"reason", ""}};
+  };
+  severity["dvi"] = ratio_class(all["dvi"], "velocity ratio");
+  severity["eoa_ratio"] = ratio_class(all["eoa_true_jet"] / area_v, "true jet area");
 
   // Energy over the last cycle [erg/cm] (every term of SPEC §3).
   json energy{{"inlet", integral(&S::P_in)},          {"outlet", integral(&S::P_out)},

@@ -23,8 +23,17 @@ void in_range(const Resolver& r, const std::string& section, const std::string& 
                " (" + note + ")");
 }
 
-void geometry_rules(const Resolver& r, const CaseConfig& c) {
-  const GeometryConfig& g = c.geometry;
+void geometry_rules(const Resolver& r, CaseConfig& c) {
+  GeometryConfig& g = c.geometry;
+  if (!r.given("geometry", "aorta_height")) g.aorta_height = g.height;
+  if (g.aorta_height != g.height) {
+    in_range(r, "geometry", "aorta_start", g.aorta_start, c.valve.hinge_x, true,
+             c.sections.aorta_x - g.aorta_transition, true,
+             "the wall changes downstream of the hinge and has reached aorta_height at sections.aorta_x");
+    if (!(g.aorta_height > c.valve.length))
+      r.fail("geometry", "aorta_height", g.aorta_height,
+             "must exceed valve.length (" + num(c.valve.length) + "): the open leaflet must fit the aorta");
+  }
   if (g.sinus) {
     in_range(r, "geometry", "sinus_start", g.sinus_start, 0, true, g.length, true, "inside the channel");
     in_range(r, "geometry", "sinus_length", g.sinus_length, 0, true, g.length - g.sinus_start, false,
@@ -43,6 +52,9 @@ void inlet_rules(const Resolver& r, const CaseConfig& c) {
   if (!(in.t2 > in.t1)) r.fail("inlet", "t2", in.t2, "must be greater than inlet.t1 (" + num(in.t1) + ")");
   if (!(in.t3 >= in.t2)) r.fail("inlet", "t3", in.t3, "must be at least inlet.t2 (" + num(in.t2) + ")");
   if (!(in.t4 > in.t3)) r.fail("inlet", "t4", in.t4, "must be greater than inlet.t3 (" + num(in.t3) + ")");
+  if (in.kind == InletKind::ejection_flow && in.ejection_time + in.closing_time > in.t4)
+    r.fail("inlet", "closing_time", in.closing_time,
+           "inlet.ejection_time + closing_time must not exceed the period inlet.t4 (" + num(in.t4) + ")");
 }
 
 void valve_rules(const Resolver& r, CaseConfig& c) {
@@ -78,23 +90,23 @@ void valve_rules(const Resolver& r, CaseConfig& c) {
 void time_rules(const Resolver& r, CaseConfig& c) {
   TimeConfig& t = c.time;
   const json* t_end = r.find("time", "t_end");
-  if (t.periodicity > 0 && (t.mode == TimeMode::steady || c.inlet.kind != InletKind::paper_pulse))
-    r.fail("time", "periodicity", t.periodicity, "must be 0 unless the run is transient with inlet.kind \"paper_pulse\"");
+  if (t.periodicity > 0 && (t.mode == TimeMode::steady || !periodic(c.inlet.kind)))
+    r.fail("time", "periodicity", t.periodicity, "must be 0 unless the run is transient with a periodic inlet");
   if (t.mode == TimeMode::steady) {
     if (c.fluid.convection) r.fail("fluid", "convection", true, "must be false for time.mode \"steady\" (a Stokes solve)");
     if (c.valve.mode != ValveMode::fixed && c.valve.mode != ValveMode::none)
       r.fail("valve", "mode", find_parameter("valve.mode")->get(c), "must be \"fixed\" or \"none\" for time.mode \"steady\"");
     if (c.inlet.kind != InletKind::constant)
-      r.fail("inlet", "kind", "paper_pulse", "must be \"constant\" for time.mode \"steady\"");
+      r.fail("inlet", "kind", find_parameter("inlet.kind")->get(c), "must be \"constant\" for time.mode \"steady\"");
     if (t_end && t_end->get<double>() != 0) r.fail("time", "t_end", *t_end, "must be 0 (or absent) for time.mode \"steady\"");
     t.t_end = 0;
-  } else if (c.inlet.kind == InletKind::paper_pulse) {
+  } else if (periodic(c.inlet.kind)) {
     if (t.periodicity > 0 && t.min_cycles > t.cycles)
       r.fail("time", "min_cycles", t.min_cycles, "must be at most time.cycles (" + std::to_string(t.cycles) + ")");
     const double derived = t.cycles * c.inlet.t4;
     if (t_end && std::abs(t_end->get<double>() - derived) > 1e-9 * derived)
       r.fail("time", "t_end", *t_end,
-             "is derived for a paper pulse: time.cycles × inlet.t4 = " + num(derived) + " (remove it or change time.cycles)");
+             "is derived for a periodic inlet: time.cycles × inlet.t4 = " + num(derived) + " (remove it or change time.cycles)");
     t.t_end = derived;
   } else {
     if (!t_end) r.missing("time", "t_end", "required (> 0) for a transient run with inlet.kind \"constant\"");
@@ -120,7 +132,7 @@ void output_rules(const Resolver& r, CaseConfig& c) {
   if (!r.given("output", "snapshot_times")) {
     if (t.mode == TimeMode::steady) {
       o.snapshot_times = {0.0};  // the steady state
-    } else if (c.inlet.kind == InletKind::paper_pulse) {
+    } else if (periodic(c.inlet.kind)) {
       // Peak opening, closed valve and end of the last cycle; with a periodicity stop the last
       // cycle is not known in advance: of every cycle that can be the last.
       const int first = t.periodicity > 0 ? t.min_cycles : t.cycles;
@@ -150,10 +162,17 @@ void output_rules(const Resolver& r, CaseConfig& c) {
 }  // namespace
 
 double wall_height(const GeometryConfig& g, double x) {
-  if (!g.sinus || x < g.sinus_start || x > g.sinus_start + g.sinus_length) return g.height;
+  double base = g.height;
+  if (g.aorta_height != g.height && x > g.aorta_start) {
+    const double s = std::min(1.0, (x - g.aorta_start) / g.aorta_transition);
+    base += (g.aorta_height - g.height) * 0.5 * (1.0 - std::cos(std::numbers::pi * s));
+  }
+  if (!g.sinus || x < g.sinus_start || x > g.sinus_start + g.sinus_length) return base;
   const double s = std::sin(std::numbers::pi * (x - g.sinus_start) / g.sinus_length);
-  return g.height * (1.0 + g.sinus_amplitude * s * s);
+  return base * (1.0 + g.sinus_amplitude * s * s);
 }
+
+bool varies_along_x(const GeometryConfig& g) { return g.sinus || g.aorta_height != g.height; }
 
 void apply_rules(const Resolver& r, CaseConfig& c) {
   geometry_rules(r, c);

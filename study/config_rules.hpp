@@ -8,8 +8,13 @@
 
 namespace study::detail {
 
-// The wall ordinate at x (SPEC §5 sinus: height (1 + a sin²(π (x − x_s)/ℓ_s)) on [x_s, x_s + ℓ_s]).
+// The wall ordinate at x: `height`, changed smoothly to `aorta_height` over
+// [aorta_start, aorta_start + aorta_transition] (h + (h_A − h)(1 − cos(π s))/2), times the SPEC §5
+// sinus bulge (1 + a sin²(π (x − x_s)/ℓ_s)) on [x_s, x_s + ℓ_s]. The one definition: the mesh's wall
+// (to_engine.cpp), the hinge height and the section widths of the indices use it.
 double wall_height(const GeometryConfig& g, double x);
+// Whether the wall is not flat (a sinus or another aorta height).
+bool varies_along_x(const GeometryConfig& g);
 
 void apply_rules(const Resolver& r, CaseConfig& c);
 

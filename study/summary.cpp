@@ -125,7 +125,7 @@ void write_summary(const StudySummary& summary, const fs::path& output) {
   contract::write_file_atomically(output / "summary.csv", [&](std::ostream& out) {
     out << "case,grade,status,runtime_s";
     for (const QuantityInfo& q : kQuantities) out << ',' << q.key;
-    out << ",severity_tpg,severity_eoa";
+    out << ",severity_tpg,severity_eoa,severity_dvi,severity_eoa_ratio";
     for (const char* k : quality_keys) out << ',' << k;
     out << ",reason\n";
     for (const json& c : summary.json.at("cases")) {
@@ -134,7 +134,7 @@ void write_summary(const StudySummary& summary, const fs::path& output) {
       const json quantities = c.value("quantities", json::object());
       for (const QuantityInfo& q : kQuantities) out << ',' << csv_number(quantities.value(std::string(q.key), json()));
       const json severity = c.value("severity", json::object());
-      for (const char* k : {"tpg", "eoa"})
+      for (const char* k : {"tpg", "eoa", "dvi", "eoa_ratio"})
         out << ',' << csv_text(severity.contains(k) ? severity[k].value("class", "") : std::string());
       const json quality = c.value("quality", json::object());
       for (const char* k : quality_keys) out << ',' << csv_number(quality.value(k, json()));

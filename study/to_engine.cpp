@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "study/config_rules.hpp"
+
 namespace study {
 
 namespace {
@@ -34,11 +36,8 @@ engine::ChannelMeshParams mesh_of(const CaseConfig& c) {
   p.h = c.mesh.h;
   if (c.mesh.refinement > 1.0)
     p.x_refinement = engine::GradedRegion{c.mesh.refine_begin, c.mesh.refine_end, c.mesh.refinement, 0.5};
-  if (c.geometry.sinus) {
-    const GeometryConfig& g = c.geometry;
-    const auto bulge = engine::sinus_wall(g.sinus_start, g.sinus_length, g.sinus_amplitude);
-    p.wall_profile = [bulge, height = g.height](double x) { return height * bulge(x); };
-  }
+  if (detail::varies_along_x(c.geometry))
+    p.wall_profile = [g = c.geometry](double x) { return detail::wall_height(g, x); };
   return p;
 }
 
@@ -91,7 +90,7 @@ engine::FsiParams coupling_of(const CaseConfig& c) {
 }
 
 // Engine parameter names that are not the protocol's: engine name -> protocol path.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 17> kRenamed{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 22> kRenamed{{
     {"mesh.length", "geometry.length"},
     {"mesh.height", "geometry.height"},
     {"mesh.wall_profile", "geometry.sinus_amplitude"},
@@ -106,6 +105,11 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 17> kRenamed
     {"valve.fixed_theta_deg", "valve.fixed_deg"},
     {"valve.hinge", "valve.hinge_y"},
     {"coupling.relative_tolerance", "coupling.tolerance"},
+    {"pulse.ejected_volume", "inlet.stroke_volume"},
+    {"pulse.ejection_time", "inlet.ejection_time"},
+    {"pulse.closing_volume", "inlet.closing_volume"},
+    {"pulse.closing_time", "inlet.closing_time"},
+    {"pulse.period", "inlet.t4"},
     {"coupling.constant_relaxation", "coupling.relaxation"},
     {"coupling.aitken.initial_relaxation", "coupling.relaxation"},
     {"time.steps", "time.t_end"},
@@ -125,7 +129,14 @@ engine::CaseInput to_case_input(const CaseConfig& c, const std::filesystem::path
   engine::CaseInput in;
   in.mesh = mesh_of(c);
   in.fluid = fluid_of(c);
-  in.boundaries.inlet_pressure = inlet_pressure(c.inlet);
+  if (c.inlet.kind == InletKind::ejection_flow) {
+    const InletConfig& i = c.inlet;
+    const engine::EjectionPulse pulse{i.stroke_volume, i.ejection_time, i.closing_volume, i.closing_time, i.t4};
+    pulse.validate();
+    in.boundaries.inlet_flow_rate = [pulse](double t) { return 0.5 * pulse(t); };  // the half channel
+  } else {
+    in.boundaries.inlet_pressure = inlet_pressure(c.inlet);
+  }
   in.boundaries.outlet_pressure = c.inlet.outlet_pressure;
   if (c.valve.mode != ValveMode::none) in.structure = leaflet_of(c);
   in.coupling = coupling_of(c);
@@ -155,7 +166,7 @@ std::string protocol_message(const engine::InvalidInput& error) {
 }
 
 double inlet_period(const CaseConfig& config) {
-  return config.inlet.kind == InletKind::paper_pulse ? config.inlet.t4 : config.time.t_end;
+  return periodic(config.inlet.kind) ? config.inlet.t4 : config.time.t_end;
 }
 
 }  // namespace study

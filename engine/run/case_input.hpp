@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/fluid/fluid_params.hpp"
+#include "engine/fluid/ejection_pulse.hpp"
 #include "engine/fluid/pressure_pulse.hpp"
 #include "engine/mesh/structured_mesher.hpp"
 #include "engine/run/channel_flow.hpp"

@@ -23,7 +23,9 @@ FsiParams coupling_about_the_hinge(const CaseInput& input) {
 
 CaseModel::CaseModel(const CaseInput& input)
     : input_(input), mesh_(make_half_channel(input.mesh)), probe_(mesh_) {
-  fluid_ = std::make_unique<FluidSolver>(mesh_, input.fluid, channel_boundaries(input.boundaries));
+  ChannelBoundaryOptions boundaries = input.boundaries;
+  boundaries.inlet_height = input.mesh.wall_profile ? input.mesh.wall_profile(0.0) : input.mesh.height;
+  fluid_ = std::make_unique<FluidSolver>(mesh_, input.fluid, channel_boundaries(boundaries));
   if (!input.structure) return;
   check_leaflet_fits(*input.structure, mesh_);
   leaflet_ = std::make_unique<RigidLeaflet>(*input.structure);
@@ -53,7 +55,9 @@ StepRecord CaseModel::record(long n, double t) {
   StepRecord r;
   r.step = n;
   r.t = t;
-  r.p_in = input_.boundaries.inlet_pressure ? input_.boundaries.inlet_pressure(t) : 0.0;
+  // A flow-driven inlet has no imposed pressure: its section-mean pressure stands for it.
+  if (input_.boundaries.inlet_flow_rate) r.p_in = probe_.integrate_section(fluid_->state(), 0.0).mean_pressure;
+  else r.p_in = input_.boundaries.inlet_pressure ? input_.boundaries.inlet_pressure(t) : 0.0;
   r.Q_in = -inlet->flow_rate;
   r.Q_out = outlet->flow_rate;
   r.E_k = e.kinetic_energy;

@@ -113,7 +113,7 @@ TEST_F(StudyContract, RunsEveryCaseAndPassesTheGuard) {
 TEST_F(StudyContract, SummaryCsvHasTheDocumentedColumns) {
   std::vector<std::string> expected{"case", "grade", "status", "runtime_s"};
   for (const contract::QuantityInfo& q : contract::kQuantities) expected.emplace_back(q.key);
-  for (const char* k : {"severity_tpg", "severity_eoa", "leakage_max", "energy_residual_max", "coupling_iterations_max",
+  for (const char* k : {"severity_tpg", "severity_eoa", "severity_dvi", "severity_eoa_ratio", "leakage_max", "energy_residual_max", "coupling_iterations_max",
                         "periodicity", "reason"})
     expected.emplace_back(k);
   EXPECT_EQ(header_of(output_ / "summary.csv"), expected);

@@ -27,6 +27,16 @@ TEST(Severity, AreaClassesAtTheThresholds) {
   EXPECT_EQ(to_string(AreaClass::moderate), "moderate");
 }
 
+TEST(Severity, ScaleFreeVelocityRatioClassesAtTheThresholds) {
+  // DVI > 0.50 mild, [0.25, 0.50] moderate, < 0.25 severe (EACVI/ASE 2017), at any scale.
+  EXPECT_EQ(classify_velocity_ratio(0.9).grade, AreaClass::mild);
+  EXPECT_EQ(classify_velocity_ratio(0.5).grade, AreaClass::moderate);
+  EXPECT_EQ(classify_velocity_ratio(0.25).grade, AreaClass::moderate);
+  EXPECT_EQ(classify_velocity_ratio(0.2499).grade, AreaClass::severe);
+  EXPECT_TRUE(classify_velocity_ratio(0.1).reason.empty());
+  EXPECT_THROW(classify_velocity_ratio(0.0), std::invalid_argument);
+}
+
 TEST(Severity, NotApplicableBelowOneMetrePerSecond) {
   // The paper's case peaks near 0.32 m/s: the clinical thresholds do not apply, whatever the value.
   const GradientSeverity gradient = classify_gradient(80.0, 0.32);

@@ -170,8 +170,8 @@ TEST(ShippedProtocol, RoundTripOfEveryCase) {
 
 TEST(Resolve, EveryKeyPresent) {
   const json j = study::to_json(study::default_config());
-  const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 6}, {"mesh", 4},     {"fluid", 6},   {"inlet", 8},
-                                                       {"valve", 11},   {"coupling", 6}, {"time", 4},    {"sections", 5},
+  const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 4},     {"fluid", 6},   {"inlet", 12},
+                                                       {"valve", 11},   {"coupling", 6}, {"time", 6},    {"sections", 5},
                                                        {"output", 2},   {"limits", 1}};
   EXPECT_EQ(j.size(), 10u);
   for (const auto& [section, n] : sizes) EXPECT_EQ(j.at(section).size(), n) << section;
@@ -571,7 +571,7 @@ TEST(ProtocolErrors, CouplingAndTime) {
                "cases[0].coupling.acceleration = \"anderson\": must be one of \"aitken\", \"constant\"");
   EXPECT_ERROR(one_case({{"time", {{"dt", 0.2}}}}), "cases[0].time.dt = 0.2: must lie in (0, 0.1]");
   EXPECT_ERROR(one_case({{"time", {{"cycles", 0}}}}), "cases[0].time.cycles = 0: must be at least 1");
-  EXPECT_ERROR(one_case({{"time", {{"t_end", 3.0}}}}), "cases[0].time.t_end = 3.0: is derived for a paper pulse");
+  EXPECT_ERROR(one_case({{"time", {{"t_end", 3.0}}}}), "cases[0].time.t_end = 3.0: is derived for a periodic inlet");
   EXPECT_EQ(error_of(one_case({{"time", {{"t_end", 4.0}}}})), "");  // consistent: accepted
   EXPECT_ERROR(one_case({{"inlet", {{"kind", "constant"}}}}),
                "cases[0].time.t_end: required (> 0) for a transient run with inlet.kind \"constant\"");
@@ -751,3 +751,21 @@ TEST(ProtocolFile, HugeNumberIsRejected) {
 }
 
 }  // namespace
+
+// The aorta's size, the flow-driven inlet and the periodicity stop: their rules name the key.
+TEST(ProtocolErrors, AortaFlowInletAndPeriodicity) {
+  const auto c = study::config_from_json({{"geometry", {{"aorta_height", 0.9}}}}, "x");
+  EXPECT_DOUBLE_EQ(c.geometry.aorta_height, 0.9);
+  EXPECT_DOUBLE_EQ(study::config_from_json(json::object(), "x").geometry.aorta_height, 1.0);  // derived: height
+  EXPECT_ERROR(one_case({{"geometry", {{"aorta_height", 1.3}, {"aorta_start", 4.8}}}}),
+               "cases[0].geometry.aorta_start = 4.8: must lie in (2, 4.5)");
+  EXPECT_ERROR(one_case({{"geometry", {{"aorta_height", 0.5}}}}),
+               "cases[0].geometry.aorta_height = 0.5: must exceed valve.length (0.8)");
+  EXPECT_ERROR(one_case({{"inlet", {{"kind", "ejection_flow"}, {"ejection_time", 0.7}, {"closing_time", 0.2}}}}),
+               "cases[0].inlet.closing_time = 0.2: inlet.ejection_time + closing_time must not exceed the period");
+  EXPECT_EQ(error_of(one_case({{"inlet", {{"kind", "ejection_flow"}, {"stroke_volume", 20}}}})), "");
+  EXPECT_ERROR(one_case({{"time", {{"periodicity", 0.01}, {"min_cycles", 6}}}}),
+               "cases[0].time.min_cycles = 6: must be at most time.cycles (5)");
+  EXPECT_ERROR(one_case({{"inlet", {{"kind", "constant"}}}, {"time", {{"t_end", 1.0}, {"periodicity", 0.01}}}}),
+               "cases[0].time.periodicity = 0.01: must be 0 unless the run is transient with a periodic inlet");
+}
