@@ -356,6 +356,10 @@ std::vector<SnapshotImages> case_snapshots(const CaseData& c, ImageSink& sink) {
   double last_cycle_begin = -INFINITY;
   if (c.indices.contains("last_cycle") && c.indices["last_cycle"].is_object())
     last_cycle_begin = json_number(c.indices["last_cycle"], "begin", c.indices_file) - 1e-9;
+  // Snapshots requested only before the last cycle are all shown rather than none.
+  if (std::none_of(c.snapshots.begin(), c.snapshots.end(),
+                   [&](const auto& e) { return e.part == 0 && e.time >= last_cycle_begin; }))
+    last_cycle_begin = -INFINITY;
   // Pair each fluid dataset with the leaflet dataset of the same time.
   int k = 0;
   for (const auto& e : c.snapshots) {
