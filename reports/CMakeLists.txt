@@ -7,5 +7,5 @@ file(GLOB REPORTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(avs_reports ${REPORTS_SOURCES})
 target_include_directories(avs_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(avs_reports SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(avs_reports PUBLIC avs_contract opencv_core opencv_imgproc opencv_imgcodecs opencv_freetype
+target_link_libraries(avs_reports PUBLIC avs_contract avs_indices opencv_core opencv_imgproc opencv_imgcodecs opencv_freetype
                       nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@
 #include <set>
 #include <tuple>
 
+#include "indices/agreement.hpp"
 #include "reports/error.hpp"
 #include "reports/plot.hpp"
 #include "reports/snapshot.hpp"
@@ -91,34 +92,13 @@ std::string CaseStyles::label(const CaseData& c) {
 }
 
 double spearman(const std::vector<double>& a, const std::vector<double>& b) {
-  std::vector<std::pair<double, double>> pairs;
+  std::vector<double> x, y;
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
-    if (std::isfinite(a[i]) && std::isfinite(b[i])) pairs.emplace_back(a[i], b[i]);
-  const std::size_t n = pairs.size();
-  if (n < 2) return std::nan("");
-  auto ranks = [&](bool first) {
-    std::vector<std::size_t> idx(n);
-    std::iota(idx.begin(), idx.end(), 0);
-    auto val = [&](std::size_t i) { return first ? pairs[i].first : pairs[i].second; };
-    std::sort(idx.begin(), idx.end(), [&](std::size_t i, std::size_t j) { return val(i) < val(j); });
-    std::vector<double> r(n);
-    for (std::size_t i = 0; i < n;) {
-      std::size_t j = i;
-      while (j + 1 < n && val(idx[j + 1]) == val(idx[i])) ++j;
-      for (std::size_t k = i; k <= j; ++k) r[idx[k]] = 0.5 * (i + j) + 1;
-      i = j + 1;
+    if (std::isfinite(a[i]) && std::isfinite(b[i])) {
+      x.push_back(a[i]);
+      y.push_back(b[i]);
     }
-    return r;
-  };
-  const auto ra = ranks(true), rb = ranks(false);
-  const double ma = std::accumulate(ra.begin(), ra.end(), 0.0) / n, mb = std::accumulate(rb.begin(), rb.end(), 0.0) / n;
-  double sab = 0, saa = 0, sbb = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    sab += (ra[i] - ma) * (rb[i] - mb);
-    saa += (ra[i] - ma) * (ra[i] - ma);
-    sbb += (rb[i] - mb) * (rb[i] - mb);
-  }
-  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : std::nan("");
+  return indices::spearman(x, y).value_or(std::nan(""));
 }
 
 double figure6_time(const CaseData& c) {

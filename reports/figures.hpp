@@ -60,7 +60,7 @@ struct SnapshotImages {
 std::vector<SnapshotImages> case_snapshots(const CaseData& c, ImageSink& sink);
 std::vector<Image> case_series(const CaseData& c, ImageSink& sink);
 
-// Spearman rank correlation (average ranks for ties); NaN for fewer than 2 finite pairs.
+// Spearman rank correlation over the finite pairs (indices::spearman); NaN for fewer than 3.
 double spearman(const std::vector<double>& a, const std::vector<double>& b);
 
 }  // namespace reports

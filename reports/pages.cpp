@@ -256,7 +256,10 @@ std::string index_page(const StudyData& study, const StudyFigures& figures, cons
         for (std::size_t i = 0; i < r["values"].size() && i < r["grades"].size(); ++i)
           values += (values.empty() ? "" : "<br>") + html_number(r["grades"][i].is_number() ? r["grades"][i].get<double>() : std::nan("")) +
                     ": " + html_number(r["values"][i].is_number() ? r["values"][i].get<double>() : std::nan(""));
-      b += "<tr><td><code>" + esc(text_of(r, "quantity")) + "</code></td><td>" + esc(text_of(r, "expected")) +
+      const std::string slice = r.contains("slice") && r["slice"].is_string() ? r["slice"].get<std::string>() : "";
+      b += "<tr><td><code>" + esc(text_of(r, "quantity")) + "</code>" +
+           (slice.empty() ? std::string() : "<br><span class=\"muted\">" + esc(slice) + "</span>") + "</td><td>" +
+           esc(text_of(r, "expected")) +
            "</td><td class=\"" + (mono ? "good" : "bad") + "\">" + (mono ? "yes" : "<strong>no</strong>") + "</td><td>" +
            (broken.empty() ? "—" : broken) + "</td><td class=\"num\">" + html_number(num_of(r, "spearman_el_true"), 3) +
            "</td><td class=\"num\">" + (values.empty() ? "—" : values) + "</td></tr>\n";

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -189,6 +190,50 @@ std::vector<Draft> expand(const Draft& parent, const Sweep& sweep, const std::st
       if (p == 0) return out;
     }
   }
+}
+
+void flatten_leaves(const json& j, const std::string& prefix, std::map<std::string, json>& out) {
+  if (!j.is_object()) {
+    out[prefix] = j;
+    return;
+  }
+  for (const auto& [k, v] : j.items()) flatten_leaves(v, prefix.empty() ? k : prefix + "." + k, out);
+}
+
+// The graded cases of a sweep over the grade and other parameters, grouped by everything but the
+// grade parameter: each group is one ranking (its label: the values that tell the groups apart).
+std::vector<std::pair<std::string, std::vector<std::string>>> grade_slices(const std::vector<CaseSpec>& cases,
+                                                                           const std::string& grade_parameter) {
+  std::vector<std::string> keys;  // one per group
+  std::vector<std::map<std::string, json>> representatives;
+  std::vector<std::vector<std::string>> members;
+  for (const auto& c : cases) {
+    if (!c.grade) continue;
+    std::map<std::string, json> leaves;
+    flatten_leaves(c.resolved, "", leaves);
+    leaves.erase(grade_parameter);
+    leaves.erase("output.snapshot_times");
+    const std::string key = json(leaves).dump();
+    const auto it = std::find(keys.begin(), keys.end(), key);
+    if (it == keys.end()) {
+      keys.push_back(key);
+      representatives.push_back(leaves);
+      members.push_back({c.name});
+    } else {
+      members[static_cast<std::size_t>(it - keys.begin())].push_back(c.name);
+    }
+  }
+  std::vector<std::pair<std::string, std::vector<std::string>>> out;
+  for (std::size_t g = 0; g < keys.size(); ++g) {
+    std::string label;
+    for (const auto& [path, value] : representatives[g]) {
+      const bool varies = std::any_of(representatives.begin(), representatives.end(),
+                                      [&](const auto& r) { return r.at(path) != value; });
+      if (varies) label += (label.empty() ? "" : ", ") + path + " = " + value.dump();
+    }
+    out.emplace_back(label, members[g]);
+  }
+  return out;
 }
 
 RankingCheck read_check(const json& check, const std::string& path, const std::vector<CaseSpec>& cases) {
@@ -379,8 +424,10 @@ Protocol parse_protocol(const json& protocol, const std::string& default_name) {
   }
 
   // sweep
+  std::optional<std::string> grade_parameter;
   if (protocol.contains("sweep")) {
     const Sweep sweep = read_sweep(protocol.at("sweep"));
+    if (sweep.grade) grade_parameter = sweep.parameters[*sweep.grade];
     std::vector<Draft> expanded;
     if (has_cases) {
       if (sweep.prefix) fail("sweep.name", *sweep.prefix, "only for a sweep of the base (with \"cases\", each case's name is the prefix)");
@@ -430,7 +477,23 @@ Protocol parse_protocol(const json& protocol, const std::string& default_name) {
   if (protocol.contains("checks")) {
     const json& checks = protocol.at("checks");
     if (!checks.is_array()) fail("checks", checks, "must be an array of ranking checks");
-    for (std::size_t i = 0; i < checks.size(); ++i) p.checks.push_back(read_check(checks[i], index("checks", i), p.cases));
+    for (std::size_t i = 0; i < checks.size(); ++i) {
+      // A check without "cases" over a sweep of the grade and other parameters ranks the grades
+      // within each slice of the other parameters.
+      const bool sliced = grade_parameter && checks[i].is_object() && !checks[i].contains("cases") &&
+                          grade_slices(p.cases, *grade_parameter).size() > 1;
+      if (!sliced) {
+        p.checks.push_back(read_check(checks[i], index("checks", i), p.cases));
+        continue;
+      }
+      for (const auto& [label, names] : grade_slices(p.cases, *grade_parameter)) {
+        json one = checks[i];
+        one["cases"] = names;
+        RankingCheck r = read_check(one, index("checks", i), p.cases);
+        r.slice = label;
+        p.checks.push_back(std::move(r));
+      }
+    }
   }
   return p;
 }

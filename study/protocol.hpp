@@ -54,6 +54,9 @@ struct RankingCheck {
   // Adjacent grades a, b are "strictly ordered" when their difference in the expected direction
   // exceeds tie_tolerance * max(|a|, |b|).
   double tie_tolerance = 0.01;
+  // The cases' shared values when the check is one slice of a sweep over the grade and other
+  // parameters ("inlet.stroke_volume = 5, geometry.aorta_height = 0.8"); empty: all its cases.
+  std::string slice;
 };
 
 struct Protocol {

@@ -5,43 +5,9 @@
 #include <numeric>
 
 #include "engine/common/errors.hpp"
+#include "indices/agreement.hpp"
 
 namespace study {
-
-namespace {
-
-std::vector<double> ranks(const std::vector<double>& v) {
-  std::vector<std::size_t> order(v.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return v[i] < v[j]; });
-  std::vector<double> r(v.size());
-  for (std::size_t i = 0; i < order.size();) {
-    std::size_t j = i;
-    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
-    for (std::size_t k = i; k <= j; ++k) r[order[k]] = 0.5 * static_cast<double>(i + j) + 1.0;
-    i = j + 1;
-  }
-  return r;
-}
-
-}  // namespace
-
-std::optional<double> spearman(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size() || a.size() < 3) return std::nullopt;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!std::isfinite(a[i]) || !std::isfinite(b[i])) return std::nullopt;
-  const std::vector<double> ra = ranks(a), rb = ranks(b);
-  const double n = static_cast<double>(a.size());
-  const double mean = (n + 1.0) / 2.0;
-  double sab = 0, saa = 0, sbb = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    sab += (ra[i] - mean) * (rb[i] - mean);
-    saa += (ra[i] - mean) * (ra[i] - mean);
-    sbb += (rb[i] - mean) * (rb[i] - mean);
-  }
-  if (saa == 0 || sbb == 0) return std::nullopt;
-  return sab / std::sqrt(saa * sbb);
-}
 
 RankingResult evaluate_ranking(const RankingCheck& check, const std::vector<CaseValues>& cases) {
   RankingResult r;
@@ -81,7 +47,7 @@ RankingResult evaluate_ranking(const RankingCheck& check, const std::vector<Case
   }
   r.monotone = r.broken.empty() && r.values.size() >= 2;
   if (r.values.size() < 2 && r.broken.empty()) r.broken.push_back(check.quantity + ": fewer than two complete cases");
-  r.spearman_el_true = spearman(r.values, truth);
+  r.spearman_el_true = indices::spearman(r.values, truth);
   return r;
 }
 

@@ -28,10 +28,6 @@ struct RankingResult {
   std::vector<std::string> broken;  // one line per broken adjacent pair, missing value or failed case
 };
 
-// Spearman's rho of two samples (average ranks for ties); empty for fewer than 3 values or a
-// constant sample.
-std::optional<double> spearman(const std::vector<double>& a, const std::vector<double>& b);
-
 RankingResult evaluate_ranking(const RankingCheck& check, const std::vector<CaseValues>& cases);
 
 }  // namespace study

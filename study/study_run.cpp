@@ -104,6 +104,7 @@ void print_verdict(const StudySummary& s) {
                 r.monotone ? "ok" : "BROKEN",
                 r.spearman_el_true ? engine::to_text(std::round(*r.spearman_el_true * 100) / 100).c_str() : "n/a",
                 order.c_str());
+    if (!r.check.slice.empty()) std::printf("      slice: %s\n", r.check.slice.c_str());
     for (const std::string& b : r.broken) std::printf("      broken: %s\n", b.c_str());
   }
   std::printf("guard: %s\n", s.guard_passed ? "every ranking holds" : "BROKEN rankings (exit code 3)");

@@ -6,6 +6,7 @@
 #include "contract/atomic_file.hpp"
 #include "contract/case_status.hpp"
 #include "contract/quantities.hpp"
+#include "study/agreement.hpp"
 #include "study/case_runner.hpp"
 #include "study/config_hash.hpp"
 #include "study/json_io.hpp"
@@ -93,6 +94,7 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
     rankings.push_back({{"quantity", check.quantity},
                         {"expected", check.expected == Direction::increasing ? "increasing" : "decreasing"},
                         {"tie_tolerance", check.tie_tolerance},
+                        {"slice", check.slice},
                         {"cases", r.cases},
                         {"grades", r.grades},
                         {"values", [&] {
@@ -105,7 +107,7 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
                         {"broken", r.broken}});
     if (!r.monotone) {
       s.guard_passed = false;
-      broken.push_back(check.quantity);
+      broken.push_back(check.slice.empty() ? check.quantity : check.quantity + " [" + check.slice + "]");
     }
     s.rankings.push_back(std::move(r));
   }
@@ -114,7 +116,8 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
             {"protocol", {{"name", protocol.name}, {"description", protocol.description}, {"file", protocol_file.string()}}},
             {"cases", cases},
             {"rankings", rankings},
-            {"guard", {{"passed", s.guard_passed}, {"broken", broken}}}};
+            {"guard", {{"passed", s.guard_passed}, {"broken", broken}}},
+            {"agreement", agreement_json(protocol, values)}};
   return s;
 }
 

@@ -22,18 +22,6 @@ RankingCheck check(Direction d, double tolerance = 0.01) {
 
 }  // namespace
 
-TEST(Spearman, KnownValues) {
-  // Perfect agreement, perfect inversion, and a textbook example with ties (average ranks):
-  // a = (1, 2, 2, 3) -> ranks (1, 2.5, 2.5, 4); b = (1, 3, 2, 4) -> ranks (1, 3, 2, 4):
-  // rho = sum (ra - 2.5)(rb - 2.5) / sqrt(sum (ra - 2.5)^2 sum (rb - 2.5)^2) = 4.5 / sqrt(4.5 * 5).
-  EXPECT_DOUBLE_EQ(*spearman({1, 2, 3}, {10, 20, 30}), 1.0);
-  EXPECT_DOUBLE_EQ(*spearman({1, 2, 3}, {3, 2, 1}), -1.0);
-  EXPECT_NEAR(*spearman({1, 2, 2, 3}, {1, 3, 2, 4}), 4.5 / std::sqrt(4.5 * 5.0), 1e-15);
-  EXPECT_FALSE(spearman({1, 2}, {1, 2}).has_value());        // too few
-  EXPECT_FALSE(spearman({1, 1, 1}, {1, 2, 3}).has_value());  // constant
-  EXPECT_FALSE(spearman({1, NAN, 3}, {1, 2, 3}).has_value());
-}
-
 TEST(Ranking, OrdersByGradeAndAcceptsAStrictTrend) {
   const RankingResult r = evaluate_ranking(check(Direction::increasing), three_cases(1.0, 2.0, 4.0));
   EXPECT_TRUE(r.monotone);

@@ -1,0 +1,105 @@
+// study/agreement: the factors of a sweep are found from its resolved cases, and each index's
+// agreement with el_true is computed over the sweep and within each slice. Exact: the values are
+// constructed so that every statistic is a small rational.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "study/agreement.hpp"
+
+namespace {
+
+using nlohmann::json;
+
+json sweep_protocol() {
+  return {{"sweep",
+           {{"parameters", {{"valve.block_deg", {10, 20, 45}}, {"inlet.p0", {400, 500}}}}, {"grade", "valve.block_deg"}}},
+          {"checks",
+           {{{"quantity", "tpg_net_mean"}, {"expected", "increasing"}},
+            {{"quantity", "eoa_doppler"}, {"expected", "decreasing"}},
+            {{"quantity", "el_true"}, {"expected", "increasing"}}}}};
+}
+
+// Truth grade * p0 / 100; tpg equal to it except that the two cases of grade 2 at p0 = 400 and
+// grade 1 at p0 = 500 (truth 8 and 5) are swapped; eoa = 1 / truth (perfect, decreasing).
+std::vector<study::CaseValues> values_of(const study::Protocol& p) {
+  std::vector<study::CaseValues> v;
+  for (const auto& c : p.cases) {
+    const double el = *c.grade * c.config.inlet.p0 / 100.0;
+    v.push_back({c.name, c.grade, true, {{"el_true", el}, {"tpg_net_mean", el}, {"eoa_doppler", 1.0 / el}}});
+  }
+  return v;
+}
+
+const json& find_index(const json& agreement, const std::string& q) {
+  for (const json& e : agreement.at("indices"))
+    if (e.at("quantity") == q) return e;
+  throw std::runtime_error("no index " + q);
+}
+
+}  // namespace
+
+TEST(Agreement, FactorsAreTheKeysThatDifferBetweenCases) {
+  const study::Protocol p = study::parse_protocol(sweep_protocol(), "sweep");
+  ASSERT_EQ(p.cases.size(), 6u);
+  std::vector<const study::CaseSpec*> specs;
+  for (const auto& c : p.cases) specs.push_back(&c);
+  const auto factors = study::find_factors(specs, p.source);
+  ASSERT_EQ(factors.size(), 2u);
+  EXPECT_EQ(factors[0].path, "inlet.p0");  // key order
+  EXPECT_EQ(factors[0].values, (std::vector<json>{400.0, 500.0}));
+  EXPECT_EQ(factors[1].path, "valve.block_deg");
+  EXPECT_EQ(factors[1].values.size(), 3u);
+}
+
+TEST(Agreement, PerfectIndicesAgreeAndASwapIsOneListedDiscordantPair) {
+  const study::Protocol p = study::parse_protocol(sweep_protocol(), "sweep");
+  std::vector<study::CaseValues> v = values_of(p);
+  // Grades 1..3 x p0 400, 500 -> truth 4, 5, 8, 10, 12, 15; swap the index of truths 5 and 8.
+  auto with_truth = [&](double el) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (v[i].quantities["el_true"] == el) return i;
+    throw std::runtime_error("no case");
+  };
+  const std::size_t i5 = with_truth(5.0), i8 = with_truth(8.0);
+  std::swap(v[i5].quantities["tpg_net_mean"], v[i8].quantities["tpg_net_mean"]);
+  const json a = study::agreement_json(p, v);
+  EXPECT_EQ(a.at("indices").size(), 2u);  // el_true itself is the truth, not an index
+
+  const json& eoa = find_index(a, "eoa_doppler").at("overall");
+  EXPECT_EQ(eoa.at("n"), 6);
+  EXPECT_DOUBLE_EQ(eoa.at("spearman").get<double>(), -1.0);
+  EXPECT_EQ(eoa.at("discordant"), 0);
+
+  const json& tpg = find_index(a, "tpg_net_mean");
+  const json& all = tpg.at("overall");
+  EXPECT_EQ(all.at("pairs"), 15);
+  EXPECT_EQ(all.at("discordant"), 1);
+  EXPECT_NEAR(all.at("discordant_fraction").get<double>(), 1.0 / 15.0, 1e-15);
+  EXPECT_NEAR(all.at("kendall").get<double>(), 13.0 / 15.0, 1e-15);
+  ASSERT_EQ(all.at("discordant_pairs").size(), 1u);
+  const json names = all.at("discordant_pairs")[0].at("cases");
+  EXPECT_TRUE(names == (json{v[i5].name, v[i8].name}) || names == (json{v[i8].name, v[i5].name})) << names;
+  // Slices: p0 = 400 (3 cases), p0 = 500, then the three grades (2 cases each).
+  const json& slices = tpg.at("slices");
+  ASSERT_EQ(slices.size(), 5u);
+  EXPECT_EQ(slices[0].at("factor"), "inlet.p0");
+  EXPECT_EQ(slices[0].at("n"), 3);
+  // Within p0 = 400 (truth 4, 8, 12; tpg 4, 5, 12) and p0 = 500 (truth 5, 10, 15; tpg 8, 10, 15):
+  // the swap moves values across slices, but within each the order still holds.
+  EXPECT_EQ(slices[0].at("discordant"), 0);
+  EXPECT_EQ(slices[1].at("discordant"), 0);
+  EXPECT_TRUE(slices[2].at("spearman").is_null());  // two cases: no correlation
+}
+
+TEST(Agreement, ASweepOverGradeAndFlowRanksTheGradesWithinEachSlice) {
+  const study::Protocol p = study::parse_protocol(sweep_protocol(), "sweep");
+  ASSERT_EQ(p.checks.size(), 6u);  // 3 checks x 2 values of inlet.p0
+  EXPECT_EQ(p.checks[0].slice, "inlet.p0 = 400.0");
+  EXPECT_EQ(p.checks[1].slice, "inlet.p0 = 500.0");
+  EXPECT_EQ(p.checks[0].cases.size(), 3u);
+  std::vector<study::CaseValues> v = values_of(p);
+  const study::RankingResult r = study::evaluate_ranking(p.checks[0], v);
+  EXPECT_TRUE(r.monotone);
+  EXPECT_EQ(r.grades, (std::vector<double>{1, 2, 3}));
+}
