@@ -221,7 +221,7 @@ std::vector<Parameter> build_schema() {
       number(&C::time, &TimeConfig::periodicity,
              {"time.periodicity", 0.0, "[0, 0.5]", "1",
               "stop when the compared indices of two consecutive cycles agree within this relative tolerance (0: run time.cycles cycles)",
-              "0 unless transient with the paper pulse"}),
+              "0 unless transient with a periodic inlet (paper_pulse or ejection_flow)"}),
       integer(&C::time, &TimeConfig::min_cycles,
               {"time.min_cycles", 2, "[2, 1000]", "1", "cycles run before the periodicity is checked", "≤ time.cycles when time.periodicity > 0"}),
       number(&C::time, &TimeConfig::t_end,

@@ -9,6 +9,7 @@
 #include "study/agreement.hpp"
 #include "study/case_runner.hpp"
 #include "study/config_hash.hpp"
+#include "study/findings.hpp"
 #include "study/json_io.hpp"
 
 namespace study {
@@ -117,7 +118,8 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
             {"cases", cases},
             {"rankings", rankings},
             {"guard", {{"passed", s.guard_passed}, {"broken", broken}}},
-            {"agreement", agreement_json(protocol, values)}};
+            {"agreement", agreement_json(protocol, values)},
+            {"findings", findings_json(protocol, values)}};
   return s;
 }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "study/agreement.hpp"
+#include "study/findings.hpp"
 
 namespace {
 
@@ -102,4 +103,66 @@ TEST(Agreement, ASweepOverGradeAndFlowRanksTheGradesWithinEachSlice) {
   const study::RankingResult r = study::evaluate_ranking(p.checks[0], v);
   EXPECT_TRUE(r.monotone);
   EXPECT_EQ(r.grades, (std::vector<double>{1, 2, 3}));
+}
+
+namespace {
+
+// Grades 1, 2 x aorta 0.9, 1.6 x stroke volume 5, 10, flow-driven. Synthetic indices that show
+// each clinical effect: the recovery 10 / aorta grows as the aorta narrows; the Gorlin area
+// grows with the flow, the true jet area does not; the truth grade * sv / aorta depends on the
+// aorta that the Doppler area (1 / grade) ignores and ELCo (aorta / grade) sees.
+study::Protocol clinical_sweep() {
+  return study::parse_protocol(
+      {{"base", {{"inlet", {{"kind", "ejection_flow"}, {"t4", 0.8}}}, {"time", {{"cycles", 1}}}}},
+       {"sweep",
+        {{"parameters",
+          {{"valve.block_deg", {10, 30}}, {"geometry.aorta_height", {0.9, 1.6}}, {"inlet.stroke_volume", {5, 10}}}},
+         {"grade", "valve.block_deg"}}},
+       {"checks", {{{"quantity", "eoa_doppler"}, {"expected", "decreasing"}}}}},
+      "clinical");
+}
+
+std::vector<study::CaseValues> clinical_values(const study::Protocol& p) {
+  std::vector<study::CaseValues> v;
+  for (const auto& c : p.cases) {
+    const double g = *c.grade, a = c.config.geometry.aorta_height, sv = c.config.inlet.stroke_volume;
+    v.push_back({c.name, c.grade, true,
+                 {{"el_true", g * sv / a},
+                  {"tpg_net_mean", 100.0},
+                  {"tpg_doppler_mean", 100.0 + 10.0 / a},
+                  {"eoa_gorlin_net", (1.0 + 0.1 * sv) / g},
+                  {"eoa_true_jet", 1.0 / g},
+                  {"eoa_doppler", 1.0 / g},
+                  {"elco", a / g}}});
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST(Findings, TheClinicalEffectsAreFoundWhereTheSweepShowsThem) {
+  const study::Protocol p = clinical_sweep();
+  ASSERT_EQ(p.cases.size(), 8u);
+  const json f = study::findings_json(p, clinical_values(p));
+  const json& recovery = f.at("pressure_recovery");
+  EXPECT_EQ(recovery.at("groups_checked"), 4);  // 2 grades x 2 flows, each along 2 aorta sizes
+  EXPECT_EQ(recovery.at("groups_holding"), 4);
+  EXPECT_TRUE(recovery.at("holds").get<bool>());
+  const json& gorlin = f.at("gorlin_flow");
+  EXPECT_EQ(gorlin.at("groups_checked"), 4);
+  EXPECT_EQ(gorlin.at("groups_gorlin_increasing_with_flow"), 4);
+  // Gorlin (1.5, 2) / g: spread 0.5 / 1.75; the true jet area does not move.
+  EXPECT_NEAR(gorlin.at("median_gorlin_spread").get<double>(), 0.5 / 1.75, 1e-12);
+  EXPECT_NEAR(gorlin.at("median_true_jet_spread").get<double>(), 0.0, 1e-15);
+  const json& elco = f.at("elco_aorta");
+  EXPECT_TRUE(elco.at("holds").get<bool>()) << elco.dump();
+  EXPECT_LT(elco.at("kendall_elco").get<double>(), elco.at("kendall_eoa_doppler").get<double>());
+}
+
+TEST(Findings, NotApplicableWithoutTheFactorTheyNeed) {
+  const json f = study::findings_json(study::parse_protocol(sweep_protocol(), "sweep"), {});
+  for (const char* k : {"pressure_recovery", "gorlin_flow", "elco_aorta"}) {
+    EXPECT_FALSE(f.at(k).at("applicable").get<bool>()) << k;
+    EXPECT_NE(f.at(k).at("reason").get<std::string>().find("is not varied"), std::string::npos) << k;
+  }
 }
