@@ -251,6 +251,10 @@ std::string index_page(const StudyData& study, const StudyFigures& figures, cons
       std::string broken;
       if (r.contains("broken") && r["broken"].is_array())
         for (const auto& s : r["broken"]) broken += (broken.empty() ? "" : "<br>") + esc(s.is_string() ? s.get<std::string>() : s.dump());
+      if (r.contains("within_uncertainty") && r["within_uncertainty"].is_array())
+        for (const auto& s : r["within_uncertainty"])
+          broken += (broken.empty() ? "" : "<br>") + std::string("<span class=\"muted\">within uncertainty: ") +
+                    esc(s.is_string() ? s.get<std::string>() : s.dump()) + "</span>";
       std::string values;
       if (r.contains("values") && r["values"].is_array() && r.contains("grades") && r["grades"].is_array())
         for (std::size_t i = 0; i < r["values"].size() && i < r["grades"].size(); ++i)

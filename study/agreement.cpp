@@ -29,16 +29,22 @@ json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 // The statistics of one index over one set of cases.
 json statistics(const std::vector<const CaseValues*>& cases, const std::string& quantity, int sign, double tie) {
   std::vector<double> truth, index;
+  indices::PairUncertainty bars;
   std::vector<const CaseValues*> used;
+  auto get = [](const std::map<std::string, double>& m, const std::string& key) {
+    const auto it = m.find(key);
+    return it == m.end() ? NAN : it->second;
+  };
   for (const CaseValues* c : cases) {
-    const auto t = c->quantities.find("el_true"), x = c->quantities.find(quantity);
-    const double tv = t == c->quantities.end() ? NAN : t->second, xv = x == c->quantities.end() ? NAN : x->second;
+    const double tv = get(c->quantities, "el_true"), xv = get(c->quantities, quantity);
     if (!std::isfinite(tv) || !std::isfinite(xv)) continue;
     truth.push_back(tv);
     index.push_back(xv);
+    bars.truth.push_back(get(c->uncertainty, "el_true"));
+    bars.index.push_back(get(c->uncertainty, quantity));
     used.push_back(c);
   }
-  const indices::Discordance d = indices::discordant_pairs(truth, index, sign, tie);
+  const indices::Discordance d = indices::discordant_pairs(truth, index, sign, tie, bars);
   json pairs = json::array();
   for (const auto& p : d.discordant) {
     if (pairs.size() == kListedPairs) break;

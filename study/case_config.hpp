@@ -112,6 +112,16 @@ struct LimitsConfig {
   bool operator==(const LimitsConfig&) const = default;
 };
 
+// Error bars (issue "where the indices fail" §4): a companion run of the case on a mesh
+// mesh_ratio times coarser; each index gets the grid-convergence index
+// u = safety_factor |f_coarse - f| / (mesh_ratio^order - 1) (Roache 1994).
+struct UncertaintyConfig {
+  double mesh_ratio{};     // 1: no companion, no error bar
+  double order{};          // assumed order of convergence
+  double safety_factor{};  // 3 for two grids
+  bool operator==(const UncertaintyConfig&) const = default;
+};
+
 struct CaseConfig {
   GeometryConfig geometry;
   MeshConfig mesh;
@@ -123,6 +133,7 @@ struct CaseConfig {
   SectionsConfig sections;
   OutputConfig output;
   LimitsConfig limits;
+  UncertaintyConfig uncertainty;
   bool operator==(const CaseConfig&) const = default;
 };
 

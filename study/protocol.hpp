@@ -43,6 +43,9 @@ struct CaseSpec {
   std::optional<double> grade;  // stenosis grade (larger = stronger); empty: not ranked
   CaseConfig config;
   nlohmann::json resolved;  // to_json(config): every key present, canonical
+  // A companion run (uncertainty.mesh_ratio > 1): the name of the case it gives error bars to.
+  // Companions have no grade: they are run and summarised, never ranked.
+  std::string companion_of;
 };
 
 enum class Direction { increasing, decreasing };

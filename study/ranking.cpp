@@ -22,8 +22,10 @@ RankingResult evaluate_ranking(const RankingCheck& check, const std::vector<Case
     chosen.push_back(&*found);
   }
   std::stable_sort(chosen.begin(), chosen.end(), [](const CaseValues* a, const CaseValues* b) { return *a->grade < *b->grade; });
-  std::vector<double> truth;
+  std::vector<double> truth, error_bar;
   for (const CaseValues* c : chosen) {
+    const auto u = c->uncertainty.find(check.quantity);
+    error_bar.push_back(u == c->uncertainty.end() ? NAN : u->second);
     r.cases.push_back(c->name);
     r.grades.push_back(*c->grade);
     const auto value = c->quantities.find(check.quantity);
@@ -38,11 +40,16 @@ RankingResult evaluate_ranking(const RankingCheck& check, const std::vector<Case
     if (!std::isfinite(a) || !std::isfinite(b) || r.grades[k] == r.grades[k + 1]) continue;
     const double step = sign * (b - a);
     if (!(step > check.tie_tolerance * std::max(std::abs(a), std::abs(b)))) {
-      r.broken.push_back(check.quantity + ": " + r.cases[k] + " (grade " + engine::to_text(r.grades[k]) + ") = " +
-                         engine::to_text(a) + " -> " + r.cases[k + 1] + " (grade " + engine::to_text(r.grades[k + 1]) +
-                         ") = " + engine::to_text(b) + ", expected " +
-                         (sign > 0 ? "an increase" : "a decrease") + " beyond " +
-                         engine::to_text(100.0 * check.tie_tolerance) + " %");
+      const std::string pair = check.quantity + ": " + r.cases[k] + " (grade " + engine::to_text(r.grades[k]) + ") = " +
+                               engine::to_text(a) + " -> " + r.cases[k + 1] + " (grade " +
+                               engine::to_text(r.grades[k + 1]) + ") = " + engine::to_text(b) + ", expected " +
+                               (sign > 0 ? "an increase" : "a decrease") + " beyond " +
+                               engine::to_text(100.0 * check.tie_tolerance) + " %";
+      const double bars = error_bar[k] + error_bar[k + 1];
+      if (std::isfinite(bars) && std::abs(b - a) <= bars)
+        r.within_uncertainty.push_back(pair + " (within the error bars ±" + engine::to_text(bars) + ")");
+      else
+        r.broken.push_back(pair);
     }
   }
   r.monotone = r.broken.empty() && r.values.size() >= 2;

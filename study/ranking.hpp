@@ -17,6 +17,7 @@ struct CaseValues {
   std::optional<double> grade;
   bool complete = false;
   std::map<std::string, double> quantities;  // NaN for undefined ones
+  std::map<std::string, double> uncertainty;  // absolute error bars (from a companion run), when known
 };
 
 struct RankingResult {
@@ -26,6 +27,8 @@ struct RankingResult {
   bool monotone = false;
   std::optional<double> spearman_el_true;
   std::vector<std::string> broken;  // one line per broken adjacent pair, missing value or failed case
+  // Adjacent pairs out of order by less than their combined error bars: not a broken ranking.
+  std::vector<std::string> within_uncertainty;
 };
 
 RankingResult evaluate_ranking(const RankingCheck& check, const std::vector<CaseValues>& cases);

@@ -249,6 +249,14 @@ std::vector<Parameter> build_schema() {
       // limits
       number(&C::limits, &LimitsConfig::wall_time_s,
              {"limits.wall_time_s", 3600.0, "(0, inf)", "s", "a case running longer fails with this reason"}),
+      // uncertainty
+      number(&C::uncertainty, &UncertaintyConfig::mesh_ratio,
+             {"uncertainty.mesh_ratio", 1.0, "[1, 4]", "1",
+              "a companion run on a mesh this many times coarser gives every index an error bar (1: none)"}),
+      number(&C::uncertainty, &UncertaintyConfig::order,
+             {"uncertainty.order", 1.0, "(0, 4]", "1", "order of convergence assumed for the error bar"}),
+      number(&C::uncertainty, &UncertaintyConfig::safety_factor,
+             {"uncertainty.safety_factor", 3.0, "[1, 10]", "1", "safety factor of the grid-convergence index (3: two grids)"}),
   };
 }
 

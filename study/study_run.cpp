@@ -106,6 +106,7 @@ void print_verdict(const StudySummary& s) {
                 order.c_str());
     if (!r.check.slice.empty()) std::printf("      slice: %s\n", r.check.slice.c_str());
     for (const std::string& b : r.broken) std::printf("      broken: %s\n", b.c_str());
+    for (const std::string& w : r.within_uncertainty) std::printf("      within uncertainty: %s\n", w.c_str());
   }
   std::printf("guard: %s\n", s.guard_passed ? "every ranking holds" : "BROKEN rankings (exit code 3)");
 }

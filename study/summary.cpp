@@ -39,6 +39,35 @@ std::string csv_number(const json& v) {
   return out.str();
 }
 
+// Each case with a complete companion run gets, for every quantity, the grid-convergence index
+// u = Fs |f_coarse - f| / (r^p - 1) of its uncertainty section (summary.json cases[].uncertainty).
+void attach_error_bars(const Protocol& protocol, json& cases, std::vector<CaseValues>& values) {
+  for (std::size_t k = 0; k < protocol.cases.size(); ++k) {
+    const CaseSpec& companion = protocol.cases[k];
+    if (companion.companion_of.empty()) continue;
+    cases[k]["companion_of"] = companion.companion_of;
+    for (std::size_t i = 0; i < protocol.cases.size(); ++i) {
+      if (protocol.cases[i].name != companion.companion_of) continue;
+      const UncertaintyConfig& u = protocol.cases[i].config.uncertainty;
+      cases[i]["companion"] = companion.name;
+      cases[i]["uncertainty_method"] = {{"mesh_ratio", u.mesh_ratio}, {"order", u.order},
+                                        {"safety_factor", u.safety_factor}, {"order_is", "assumed"}};
+      if (!values[i].complete || !values[k].complete) continue;
+      const double denominator = std::pow(u.mesh_ratio, u.order) - 1.0;
+      json bars = json::object();
+      for (const auto& [key, fine] : values[i].quantities) {
+        const auto coarse = values[k].quantities.find(key);
+        if (coarse == values[k].quantities.end()) continue;
+        const double e = u.safety_factor * std::abs(coarse->second - fine) / denominator;
+        if (!std::isfinite(e)) continue;
+        values[i].uncertainty[key] = e;
+        bars[key] = e;
+      }
+      cases[i]["uncertainty"] = bars;
+    }
+  }
+}
+
 }  // namespace
 
 StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_file, const fs::path& output) {
@@ -89,6 +118,7 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
     cases.push_back(entry);
     values.push_back(std::move(v));
   }
+  attach_error_bars(protocol, cases, values);
   json rankings = json::array(), broken = json::array();
   for (const RankingCheck& check : protocol.checks) {
     RankingResult r = evaluate_ranking(check, values);
@@ -105,7 +135,8 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
                          }()},
                         {"monotone", r.monotone},
                         {"spearman_el_true", r.spearman_el_true ? json(*r.spearman_el_true) : json(nullptr)},
-                        {"broken", r.broken}});
+                        {"broken", r.broken},
+                        {"within_uncertainty", r.within_uncertainty}});
     if (!r.monotone) {
       s.guard_passed = false;
       broken.push_back(check.slice.empty() ? check.quantity : check.quantity + " [" + check.slice + "]");

@@ -166,3 +166,47 @@ TEST(Findings, NotApplicableWithoutTheFactorTheyNeed) {
     EXPECT_NE(f.at(k).at("reason").get<std::string>().find("is not varied"), std::string::npos) << k;
   }
 }
+
+TEST(ErrorBars, EveryCaseGetsACompanionOnACoarserMeshThatIsNeverRanked) {
+  json p = sweep_protocol();
+  p["base"]["mesh"]["h"] = 0.05;
+  p["base"]["uncertainty"] = {{"mesh_ratio", 2.0}};
+  const study::Protocol r = study::parse_protocol(p, "sweep");
+  ASSERT_EQ(r.cases.size(), 12u);  // 6 cases and their companions
+  EXPECT_EQ(r.cases[1].name, r.cases[0].name + "-coarse");
+  EXPECT_EQ(r.cases[1].companion_of, r.cases[0].name);
+  EXPECT_DOUBLE_EQ(r.cases[1].config.mesh.h, 0.1);
+  EXPECT_DOUBLE_EQ(r.cases[1].config.uncertainty.mesh_ratio, 1.0);
+  EXPECT_FALSE(r.cases[1].grade.has_value());
+  EXPECT_EQ(r.checks.size(), 6u);  // the companions change no ranking
+  for (const auto& c : r.checks) EXPECT_EQ(c.cases.size(), 3u);
+  // A coarse mesh out of range is reported at the key that asked for it.
+  p["base"]["mesh"]["h"] = 0.1;
+  p["base"]["uncertainty"]["mesh_ratio"] = 4.0;
+  try {
+    study::parse_protocol(p, "sweep");
+    ADD_FAILURE() << "a coarse mesh.h = 0.4 was accepted";
+  } catch (const study::ProtocolError& e) {
+    EXPECT_NE(std::string(e.what()).find("base.uncertainty.mesh_ratio"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ErrorBars, AStepSmallerThanTheCombinedErrorBarsIsWithinUncertaintyNotBroken) {
+  const study::Protocol p = study::parse_protocol(sweep_protocol(), "sweep");
+  std::vector<study::CaseValues> v = values_of(p);
+  const study::RankingCheck& check = p.checks[0];  // tpg_net_mean increasing, p0 = 400: truth 4, 8, 12
+  auto at = [&](std::size_t k) -> study::CaseValues& {
+    for (auto& c : v)
+      if (c.name == check.cases[k]) return c;
+    throw std::runtime_error("no case");
+  };
+  at(1).quantities["tpg_net_mean"] = 3.5;  // 4 -> 3.5: a reversal of 0.5
+  EXPECT_FALSE(study::evaluate_ranking(check, v).monotone);
+  at(0).uncertainty["tpg_net_mean"] = 0.3;
+  at(1).uncertainty["tpg_net_mean"] = 0.3;  // bars 0.6 > 0.5
+  const study::RankingResult r = study::evaluate_ranking(check, v);
+  EXPECT_TRUE(r.monotone);
+  EXPECT_TRUE(r.broken.empty());
+  ASSERT_EQ(r.within_uncertainty.size(), 1u);
+  EXPECT_NE(r.within_uncertainty[0].find("within the error bars"), std::string::npos);
+}
