@@ -185,22 +185,88 @@ Image figure6(const std::vector<const CaseData*>& cases, const CaseStyles& style
   return sink.save(line_plot(spec).image, name, spec.title, caption);
 }
 
+namespace {
+
+// The factors that colour and mark the cases of a sweep (summary.json agreement.factors): the flow
+// and the aorta size when swept, else the first factors that are not the grade parameter. Empty
+// for a study of single cases (each case then has its own style).
+std::pair<std::string, std::string> sweep_styles(const StudyData& study) {
+  std::vector<std::string> factors;
+  if (study.summary.contains("agreement") && study.summary["agreement"].is_object() &&
+      study.summary["agreement"].contains("factors") && study.summary["agreement"]["factors"].is_array())
+    for (const Json& f : study.summary["agreement"]["factors"])
+      if (f.is_object() && f.contains("path") && f["path"].is_string()) factors.push_back(f["path"].get<std::string>());
+  std::string grade;
+  if (study.protocol && study.protocol->contains("sweep") && (*study.protocol)["sweep"].is_object())
+    grade = (*study.protocol)["sweep"].value("grade", "");
+  factors.erase(std::remove(factors.begin(), factors.end(), grade), factors.end());
+  if (factors.empty() || grade.empty()) return {};
+  auto take = [&](const std::string& preferred) {
+    auto it = std::find(factors.begin(), factors.end(), preferred);
+    if (it == factors.end()) it = factors.begin();
+    if (it == factors.end()) return std::string();
+    std::string k = *it;
+    factors.erase(it);
+    return k;
+  };
+  std::string colour = take("inlet.stroke_volume");
+  std::string marker = take("geometry.aorta_height");
+  return {colour, marker};
+}
+
+const Json* agreement_of(const StudyData& study, const std::string& key) {
+  if (!study.summary.contains("agreement") || !study.summary["agreement"].is_object() ||
+      !study.summary["agreement"].contains("indices") || !study.summary["agreement"]["indices"].is_array())
+    return nullptr;
+  for (const Json& e : study.summary["agreement"]["indices"])
+    if (e.is_object() && e.value("quantity", "") == key && e.contains("overall")) return &e["overall"];
+  return nullptr;
+}
+
+std::string short_key(const std::string& path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string::npos ? path : path.substr(dot + 1);
+}
+
+std::string value_text(const Json& v) { return v.is_number() ? fmt(v.get<double>(), 3) : v.dump(); }
+
+}  // namespace
+
 std::vector<Image> index_vs_truth(const StudyData& study, const CaseStyles& styles, ImageSink& sink) {
   std::vector<Image> out;
   const auto cases = study.complete_by_grade();
   if (cases.empty()) return out;
-  std::vector<double> truth;
-  for (const CaseData* c : cases) truth.push_back(c->value("el_true"));
+  std::vector<double> truth, truth_error;
+  for (const CaseData* c : cases) {
+    truth.push_back(c->value("el_true"));
+    truth_error.push_back(c->uncertainty("el_true"));
+  }
   const Json* rankings = study.summary.contains("rankings") && study.summary["rankings"].is_array()
                              ? &study.summary["rankings"] : nullptr;
+  const auto [colour_key, marker_key] = sweep_styles(study);
+  // A sweep: one colour per value of the colour factor, one marker per value of the marker factor.
+  std::vector<Json> colour_values, marker_values;
+  std::vector<std::size_t> colour_of(cases.size(), 0), marker_of(cases.size(), 0);
+  auto slot = [](std::vector<Json>& values, const Json& v) {
+    auto it = std::find(values.begin(), values.end(), v);
+    if (it == values.end()) it = values.insert(values.end(), v);
+    return static_cast<std::size_t>(it - values.begin());
+  };
+  if (!colour_key.empty())
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      colour_of[i] = slot(colour_values, cases[i]->config_value(colour_key));
+      if (!marker_key.empty()) marker_of[i] = slot(marker_values, cases[i]->config_value(marker_key));
+    }
   for (const auto& q : contract::kQuantities) {
     const std::string key(q.key);
     if (key == "el_true") continue;
-    std::vector<double> y;
-    bool any = false;
+    std::vector<double> y, y_error;
+    bool any = false, bars = false;
     for (const CaseData* c : cases) {
       y.push_back(c->value(key));
+      y_error.push_back(c->uncertainty(key));
       any = any || std::isfinite(y.back());
+      bars = bars || std::isfinite(y_error.back()) || std::isfinite(truth_error[y.size() - 1]);
     }
     if (!any) continue;
     PlotSpec spec;
@@ -208,33 +274,59 @@ std::vector<Image> index_vs_truth(const StudyData& study, const CaseStyles& styl
     spec.title = key;
     spec.xlabel = "true energy loss el_true [" + unit_text(cases.front()->unit("el_true")) + "]";
     spec.ylabel = std::string(key) + " [" + unit_text(cases.front()->unit(key)) + "]";
-    Series line{"", truth, y, {150, 150, 150}, LineStyle::dotted, Marker::none, 2, {}};
-    spec.series.push_back(line);  // grade order
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      const std::size_t s = styles.index(*cases[i]);
-      spec.series.push_back({CaseStyles::label(*cases[i]), {truth[i]}, {y[i]}, palette(s), LineStyle::none,
-                             marker_kind(s), 3, {}});
-    }
-    std::string note;
-    const Json* ranked = nullptr;
-    if (rankings)
-      for (const Json& r : *rankings)
-        if (r.is_object() && r.value("quantity", "") == key) ranked = &r;
-    if (ranked) {
-      const double rho = json_number(*ranked, "spearman_el_true", study.summary_file);
-      const bool mono = ranked->value("monotone", false);
-      spec.subtitle.push_back("Spearman ρ_s with el_true = " + (std::isfinite(rho) ? fmt(rho, 3) : std::string("n/a")) +
-                              " (summary.json)");
-      spec.subtitle.push_back("expected " + ranked->value("expected", std::string("?")) + " with grade: " +
-                              (mono ? "monotone" : "NOT monotone"));
+    if (colour_key.empty()) {
+      Series line{"", truth, y, {150, 150, 150}, LineStyle::dotted, Marker::none, 2, {}, {}, {}};
+      spec.series.push_back(line);  // grade order
+      for (std::size_t i = 0; i < cases.size(); ++i) {
+        const std::size_t s = styles.index(*cases[i]);
+        spec.series.push_back({CaseStyles::label(*cases[i]), {truth[i]}, {y[i]}, palette(s), LineStyle::none,
+                               marker_kind(s), 3, {}, {truth_error[i]}, {y_error[i]}});
+      }
     } else {
-      const double rho = spearman(truth, y);
-      spec.subtitle.push_back("Spearman ρ_s with el_true = " + (std::isfinite(rho) ? fmt(rho, 3) : std::string("n/a")) +
-                              " (computed here; not ranked)");
+      for (std::size_t i = 0; i < cases.size(); ++i)
+        spec.series.push_back({"", {truth[i]}, {y[i]}, palette(colour_of[i]), LineStyle::none,
+                               marker_kind(marker_of[i]), 3, {}, {truth_error[i]}, {y_error[i]}});
+      for (std::size_t k = 0; k < colour_values.size(); ++k)
+        spec.legend.push_back({short_key(colour_key) + " = " + value_text(colour_values[k]), palette(k), LineStyle::none, Marker::circle});
+      for (std::size_t k = 0; k < marker_values.size(); ++k)
+        spec.legend.push_back({short_key(marker_key) + " = " + value_text(marker_values[k]), {90, 90, 90}, LineStyle::none,
+                               marker_kind(k)});
+      spec.legend_right = true;
+      spec.size = {1000, 640};
     }
+    if (const Json* a = agreement_of(study, key); a && !colour_key.empty()) {
+      const double rho = json_number(*a, "spearman", study.summary_file), tau = json_number(*a, "kendall", study.summary_file);
+      spec.subtitle.push_back("Spearman ρ_s = " + (std::isfinite(rho) ? fmt(rho, 3) : std::string("n/a")) +
+                              ", Kendall τ_b = " + (std::isfinite(tau) ? fmt(tau, 3) : std::string("n/a")) +
+                              " with el_true over " + std::to_string(a->value("n", 0)) + " cases");
+      spec.subtitle.push_back("discordant pairs: " + std::to_string(a->value("discordant", 0)) + " of " +
+                              std::to_string(a->value("pairs", 0)) + " (" +
+                              std::to_string(a->value("discordant_beyond_uncertainty", 0)) + " beyond the error bars)");
+    } else {
+      const Json* ranked = nullptr;
+      if (rankings)
+        for (const Json& r : *rankings)
+          if (r.is_object() && r.value("quantity", "") == key && r.value("slice", "").empty()) ranked = &r;
+      if (ranked) {
+        const double rho = json_number(*ranked, "spearman_el_true", study.summary_file);
+        const bool mono = ranked->value("monotone", false);
+        spec.subtitle.push_back("Spearman ρ_s with el_true = " + (std::isfinite(rho) ? fmt(rho, 3) : std::string("n/a")) +
+                                " (summary.json)");
+        spec.subtitle.push_back("expected " + ranked->value("expected", std::string("?")) + " with grade: " +
+                                (mono ? "monotone" : "NOT monotone"));
+      } else {
+        const double rho = spearman(truth, y);
+        spec.subtitle.push_back("Spearman ρ_s with el_true = " + (std::isfinite(rho) ? fmt(rho, 3) : std::string("n/a")) +
+                                " (computed here; not ranked)");
+      }
+    }
+    const std::string style_text =
+        colour_key.empty() ? "one marker per complete case; the dotted line joins the cases in grade order"
+                           : "one marker per complete case, coloured by " + colour_key +
+                                 (marker_key.empty() ? std::string() : ", shaped by " + marker_key);
     out.push_back(sink.save(line_plot(spec).image, "truth_" + key, key + " against el_true",
-                            key + " (" + std::string(q.label) + ") against the true energy loss, one marker per "
-                            "complete case; the dotted line joins the cases in grade order."));
+                            key + " (" + std::string(q.label) + ") against the true energy loss, " + style_text +
+                                (bars ? "; bars: the grid-convergence error bars from the companion runs" : "") + "."));
   }
   return out;
 }

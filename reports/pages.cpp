@@ -57,6 +57,103 @@ double num_of(const Json& j, const std::string& key) {
   return j[key].get<double>();
 }
 
+// summary.json "agreement": does each index track el_true over the study and within its slices?
+std::string agreement_section(const Json& summary) {
+  if (!summary.contains("agreement") || !summary["agreement"].is_object()) return {};
+  const Json& a = summary["agreement"];
+  if (!a.contains("factors") || !a["factors"].is_array() || a["factors"].empty() || !a.contains("indices") ||
+      !a["indices"].is_array() || a["indices"].empty())
+    return {};
+  std::string factors;
+  for (const Json& f : a["factors"]) factors += (factors.empty() ? "" : ", ") + ("<code>" + esc(text_of(f, "path")) + "</code>");
+  std::string b = "<h2 id=\"agreement\">Agreement with the truth</h2>\n<p>Over the graded cases (factors: " + factors +
+                  "): the rank correlations of each index with <code>el_true</code>, the case pairs the truth "
+                  "separates (beyond the " + html_number(100 * num_of(a, "tie_tolerance"), 2) + " % tie tolerance) "
+                  "that the index orders the other way, how many of those lie beyond the error bars, the r² of the "
+                  "fitted line, and the slice (one value of one factor) where the index misorders most. From "
+                  "summary.json <code>agreement</code>.</p>\n";
+  b += "<div class=\"table-wrap\"><table>\n<tr><th>index</th><th>expected</th><th>cases</th><th>Spearman</th>"
+       "<th>Kendall τ<sub>b</sub></th><th>discordant pairs</th><th>beyond error bars</th><th>r²</th>"
+       "<th>worst slice</th></tr>\n";
+  std::string lists;
+  for (const Json& e : a["indices"]) {
+    if (!e.is_object() || !e.contains("overall")) continue;
+    const Json& o = e["overall"];
+    const int discordant = o.value("discordant", 0), pairs = o.value("pairs", 0);
+    std::string worst = "—";
+    double worst_fraction = 0;
+    if (e.contains("slices") && e["slices"].is_array())
+      for (const Json& sl : e["slices"]) {
+        const double f = num_of(sl, "discordant_fraction");
+        if (std::isfinite(f) && f > worst_fraction) {
+          worst_fraction = f;
+          worst = esc(text_of(sl, "factor")) + " = " + esc(sl.contains("value") ? sl["value"].dump() : "") + ": " +
+                  std::to_string(sl.value("discordant", 0)) + " / " + std::to_string(sl.value("pairs", 0));
+        }
+      }
+    const double r2 = o.contains("fit") && o["fit"].is_object() ? num_of(o["fit"], "r2") : std::nan("");
+    b += "<tr><td><code>" + esc(text_of(e, "quantity")) + "</code></td><td>" + esc(text_of(e, "expected")) +
+         "</td><td class=\"num\">" + std::to_string(o.value("n", 0)) + "</td><td class=\"num\">" +
+         html_number(num_of(o, "spearman"), 3) + "</td><td class=\"num\">" + html_number(num_of(o, "kendall"), 3) +
+         "</td><td class=\"num " + (discordant ? "bad" : "good") + "\">" + std::to_string(discordant) + " / " +
+         std::to_string(pairs) + "</td><td class=\"num\">" + std::to_string(o.value("discordant_beyond_uncertainty", 0)) +
+         "</td><td class=\"num\">" + html_number(r2, 3) + "</td><td>" + worst + "</td></tr>\n";
+    if (discordant && o.contains("discordant_pairs") && o["discordant_pairs"].is_array()) {
+      lists += "<details><summary><code>" + esc(text_of(e, "quantity")) + "</code>: " + std::to_string(discordant) +
+               " discordant pairs</summary><ul>\n";
+      for (const Json& p : o["discordant_pairs"]) {
+        if (!p.is_object() || !p.contains("cases") || p["cases"].size() != 2) continue;
+        auto num = [&](const char* k, int i) {
+          return p.contains(k) && p[k].is_array() && p[k].size() == 2 && p[k][i].is_number() ? p[k][i].get<double>() : std::nan("");
+        };
+        lists += "<li>" + esc(p["cases"][0].get<std::string>()) + " (el_true " + html_number(num("el_true", 0), 4) +
+                 ", index " + html_number(num("index", 0), 4) + ") vs " + esc(p["cases"][1].get<std::string>()) +
+                 " (el_true " + html_number(num("el_true", 1), 4) + ", index " + html_number(num("index", 1), 4) + ")" +
+                 (p.value("beyond_uncertainty", true) ? "" : " <span class=\"muted\">(within the error bars)</span>") +
+                 "</li>\n";
+      }
+      if (discordant > static_cast<int>(o["discordant_pairs"].size()))
+        lists += "<li class=\"muted\">… the first " + std::to_string(o["discordant_pairs"].size()) + " are listed</li>\n";
+      lists += "</ul></details>\n";
+    }
+  }
+  return b + "</table></div>\n" + lists;
+}
+
+// summary.json "findings": the known clinical effects, where the sweep can show them.
+std::string findings_section(const Json& summary) {
+  if (!summary.contains("findings") || !summary["findings"].is_object()) return {};
+  std::string items;
+  for (const auto& [key, f] : summary["findings"].items()) {
+    if (!f.is_object()) continue;
+    items += "<li><strong>" + esc(text_of(f, "question")) + "</strong> ";
+    if (!f.value("applicable", false)) {
+      items += "<span class=\"muted\">not applicable: " + esc(text_of(f, "reason")) + "</span></li>\n";
+      continue;
+    }
+    const bool holds = f.value("holds", false);
+    items += std::string("<span class=\"") + (holds ? "good" : "bad") + "\">" + (holds ? "yes" : "no") + "</span>: ";
+    if (key == "pressure_recovery")
+      items += std::to_string(f.value("groups_holding", 0)) + " of " + std::to_string(f.value("groups_checked", 0)) +
+               " slices show Doppler − net growing as the aorta narrows.";
+    else if (key == "gorlin_flow")
+      items += "median spread over the flow levels " + html_number(100 * num_of(f, "median_gorlin_spread"), 3) +
+               " % for the Gorlin area against " + html_number(100 * num_of(f, "median_true_jet_spread"), 3) +
+               " % for the true jet area; the Gorlin area grows with the flow in " +
+               std::to_string(f.value("groups_gorlin_increasing_with_flow", 0)) + " of " +
+               std::to_string(f.value("groups_checked", 0)) + " slices.";
+    else if (key == "elco_aorta")
+      items += "Kendall τ_b with el_true " + html_number(num_of(f, "kendall_elco"), 3) + " for ELCo, " +
+               html_number(num_of(f, "kendall_eoa_doppler"), 3) + " for the Doppler EOA; discordant pairs " +
+               std::to_string(f.value("discordant_elco", 0)) + " and " + std::to_string(f.value("discordant_eoa_doppler", 0)) +
+               " of " + std::to_string(f.value("pairs", 0)) + ".";
+    items += "</li>\n";
+  }
+  if (items.empty()) return {};
+  return "<h2 id=\"findings\">Known clinical effects</h2>\n<p>Checked on this study where it varies the factor "
+         "each needs (summary.json <code>findings</code>, docs/results.md).</p>\n<ul>\n" + items + "</ul>\n";
+}
+
 // "n/a" (and the like) means the class was not applied.
 bool not_applied(const std::string& cls) {
   std::string l = cls;
@@ -247,7 +344,7 @@ std::string index_page(const StudyData& study, const StudyFigures& figures, cons
          "<th>Spearman with el_true</th><th>values by grade</th></tr>\n";
     for (const Json& r : study.summary["rankings"]) {
       if (!r.is_object()) continue;
-      const bool mono = r.value("monotone", false);
+      const bool mono = r.value("monotone", false), gated = r.value("gate", true);
       std::string broken;
       if (r.contains("broken") && r["broken"].is_array())
         for (const auto& s : r["broken"]) broken += (broken.empty() ? "" : "<br>") + esc(s.is_string() ? s.get<std::string>() : s.dump());
@@ -264,7 +361,7 @@ std::string index_page(const StudyData& study, const StudyFigures& figures, cons
       b += "<tr><td><code>" + esc(text_of(r, "quantity")) + "</code>" +
            (slice.empty() ? std::string() : "<br><span class=\"muted\">" + esc(slice) + "</span>") + "</td><td>" +
            esc(text_of(r, "expected")) +
-           "</td><td class=\"" + (mono ? "good" : "bad") + "\">" + (mono ? "yes" : "<strong>no</strong>") + "</td><td>" +
+           "</td><td class=\"" + (mono ? "good" : "bad") + "\">" + (mono ? "yes" : gated ? "<strong>no</strong>" : "no (not gated)") + "</td><td>" +
            (broken.empty() ? "—" : broken) + "</td><td class=\"num\">" + html_number(num_of(r, "spearman_el_true"), 3) +
            "</td><td class=\"num\">" + (values.empty() ? "—" : values) + "</td></tr>\n";
     }
@@ -273,6 +370,8 @@ std::string index_page(const StudyData& study, const StudyFigures& figures, cons
     b += "<p class=\"muted\">summary.json has no rankings.</p>\n";
   }
 
+  b += agreement_section(study.summary);
+  b += findings_section(study.summary);
   b += "<h2 id=\"fig5\">Time series of all cases (paper Fig. 5)</h2>\n" + grid(figures.fig5);
   b += "<h2 id=\"fig6\">Pressure along the axis (paper Fig. 6)</h2>\n";
   b += figures.has_fig6 ? figure(figures.fig6) : "<p class=\"muted\">No complete case.</p>\n";

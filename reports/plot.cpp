@@ -420,6 +420,10 @@ Figure line_plot(const PlotSpec& spec) {
 
 namespace {
 
+double error_at(const std::vector<double>& e, std::size_t i) {
+  return i < e.size() && std::isfinite(e[i]) && e[i] > 0 ? e[i] : 0.0;
+}
+
 Figure line_plot_pass(const PlotSpec& spec, double headroom, long* conflicts, int* box_h) {
   Figure fig;
   fig.image = cv::Mat(spec.size, CV_8UC3, kWhite);
@@ -427,8 +431,9 @@ Figure line_plot_pass(const PlotSpec& spec, double headroom, long* conflicts, in
   for (const auto& s : spec.series) {
     for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
       if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
-        xlo = std::min(xlo, s.x[i]), xhi = std::max(xhi, s.x[i]);
-        ylo = std::min(ylo, s.y[i]), yhi = std::max(yhi, s.y[i]);
+        const double ex = error_at(s.x_error, i), ey = error_at(s.y_error, i);
+        xlo = std::min(xlo, s.x[i] - ex), xhi = std::max(xhi, s.x[i] + ex);
+        ylo = std::min(ylo, s.y[i] - ey), yhi = std::max(yhi, s.y[i] + ey);
       }
   }
   for (const auto& v : spec.vlines) xlo = std::min(xlo, v.x), xhi = std::max(xhi, v.x);
@@ -499,6 +504,23 @@ Figure line_plot_pass(const PlotSpec& spec, double headroom, long* conflicts, in
       for (std::size_t i = 1; i < n; ++i)
         if (std::isfinite(s.y[i]) && std::isfinite(s.y[i - 1]))
           occupied.push_back(f.to_pixel(0.5 * (s.x[i] + s.x[i - 1]), 0.5 * (s.y[i] + s.y[i - 1])));
+    }
+    for (std::size_t i = 0; i < n; ++i) {  // error bars: a whisker with end caps
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      const double ex = error_at(s.x_error, i), ey = error_at(s.y_error, i);
+      const cv::Scalar c = s.color;
+      if (ey > 0) {
+        const cv::Point2d a = local(s.x[i], s.y[i] - ey), b = local(s.x[i], s.y[i] + ey);
+        cv::line(roi, a, b, c, 2, cv::LINE_AA);
+        cv::line(roi, a + cv::Point2d(-6, 0), a + cv::Point2d(6, 0), c, 2, cv::LINE_AA);
+        cv::line(roi, b + cv::Point2d(-6, 0), b + cv::Point2d(6, 0), c, 2, cv::LINE_AA);
+      }
+      if (ex > 0) {
+        const cv::Point2d a = local(s.x[i] - ex, s.y[i]), b = local(s.x[i] + ex, s.y[i]);
+        cv::line(roi, a, b, c, 2, cv::LINE_AA);
+        cv::line(roi, a + cv::Point2d(0, -6), a + cv::Point2d(0, 6), c, 2, cv::LINE_AA);
+        cv::line(roi, b + cv::Point2d(0, -6), b + cv::Point2d(0, 6), c, 2, cv::LINE_AA);
+      }
     }
     if (s.marker != Marker::none) {
       const std::size_t every = s.line == LineStyle::none ? 1 : std::max<std::size_t>(1, n / 12);

@@ -66,6 +66,26 @@ double CaseData::value(const std::string& key) const {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+double CaseData::uncertainty(const std::string& key) const {
+  if (entry.contains("uncertainty") && entry["uncertainty"].is_object() && entry["uncertainty"].contains(key))
+    return number_or_nan(entry["uncertainty"][key]);
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+Json CaseData::config_value(const std::string& path) const {
+  if (!case_json.is_object() || !case_json.contains("config")) return nullptr;
+  const Json* at = &case_json["config"];
+  std::size_t begin = 0;
+  while (begin <= path.size()) {
+    const std::size_t dot = std::min(path.find('.', begin), path.size());
+    const std::string part = path.substr(begin, dot - begin);
+    if (!at->is_object() || !at->contains(part)) return nullptr;
+    at = &(*at)[part];
+    begin = dot + 1;
+  }
+  return *at;
+}
+
 double CaseData::clinical(const std::string& key) const {
   if (entry.contains("clinical") && entry["clinical"].is_object() && entry["clinical"].contains(key))
     return number_or_nan(entry["clinical"][key]);
@@ -90,7 +110,7 @@ std::string CaseData::clinical_unit(const std::string& key) const {
 std::vector<const CaseData*> StudyData::complete_by_grade() const {
   std::vector<const CaseData*> out;
   for (const auto& c : cases)
-    if (c.complete()) out.push_back(&c);
+    if (c.complete() && !c.companion()) out.push_back(&c);
   std::stable_sort(out.begin(), out.end(), [](const CaseData* a, const CaseData* b) { return a->grade < b->grade; });
   return out;
 }

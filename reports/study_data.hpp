@@ -44,6 +44,12 @@ struct CaseData {
   std::vector<PvdEntry> snapshots;  // fields.pvd
   // A quantity value (NaN when missing or null), from summary.json (indices.json fallback).
   double value(const std::string& key) const;
+  // Its error bar (summary.json cases[].uncertainty, from a companion run); NaN when none.
+  double uncertainty(const std::string& key) const;
+  // The resolved value of a protocol key ("inlet.stroke_volume") from case.json; null when absent.
+  Json config_value(const std::string& path) const;
+  // A companion run (a coarse twin giving another case its error bars): not compared.
+  bool companion() const { return entry.contains("companion_of"); }
   double clinical(const std::string& key) const;
   std::string unit(const std::string& key) const;
   std::string clinical_unit(const std::string& key) const;
@@ -56,6 +62,7 @@ struct StudyData {
   std::optional<Json> protocol;  // protocol.json when present
   std::vector<CaseData> cases;
   std::string name, description, protocol_file, code_version;
+  // The complete cases, companions excepted, by grade.
   std::vector<const CaseData*> complete_by_grade() const;
 };
 

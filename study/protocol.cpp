@@ -238,7 +238,7 @@ std::vector<std::pair<std::string, std::vector<std::string>>> grade_slices(const
 
 RankingCheck read_check(const json& check, const std::string& path, const std::vector<CaseSpec>& cases) {
   if (!check.is_object()) fail(path, check, "must be an object {\"quantity\": ..., \"expected\": ...}");
-  check_keys(check, path, {"quantity", "expected", "cases", "tie_tolerance"});
+  check_keys(check, path, {"quantity", "expected", "cases", "tie_tolerance", "gate"});
   RankingCheck r;
   if (!check.contains("quantity")) fail(join(path, "quantity"), "required");
   r.quantity = get_string(check, "quantity", path);
@@ -262,6 +262,10 @@ RankingCheck read_check(const json& check, const std::string& path, const std::v
     if (!t.is_number() || !std::isfinite(t.get<double>())) fail(join(path, "tie_tolerance"), t, "must be a number");
     r.tie_tolerance = t.get<double>();
     if (!(r.tie_tolerance >= 0 && r.tie_tolerance < 1)) fail(join(path, "tie_tolerance"), t, "must lie in [0, 1)");
+  }
+  if (check.contains("gate")) {
+    if (!check.at("gate").is_boolean()) fail(join(path, "gate"), check.at("gate"), "must be true or false");
+    r.gate = check.at("gate").get<bool>();
   }
   std::vector<std::string> names;
   for (const auto& c : cases) names.push_back(c.name);

@@ -60,6 +60,9 @@ struct RankingCheck {
   // The cases' shared values when the check is one slice of a sweep over the grade and other
   // parameters ("inlet.stroke_volume = 5, geometry.aorta_height = 0.8"); empty: all its cases.
   std::string slice;
+  // false: evaluated and reported (rankings, agreement) but a broken ranking does not fail the
+  // guard; for indices a sweep is meant to show misordering.
+  bool gate = true;
 };
 
 struct Protocol {

@@ -101,7 +101,7 @@ void print_verdict(const StudySummary& s) {
     for (std::size_t k = 0; k < r.cases.size(); ++k) order += (k ? " < " : "") + r.cases[k];
     std::printf("  %-26s %-10s %-6s rho = %5s   [%s]\n", r.check.quantity.c_str(),
                 r.check.expected == Direction::increasing ? "increasing" : "decreasing",
-                r.monotone ? "ok" : "BROKEN",
+                r.monotone ? "ok" : r.check.gate ? "BROKEN" : "broken (not gated)",
                 r.spearman_el_true ? engine::to_text(std::round(*r.spearman_el_true * 100) / 100).c_str() : "n/a",
                 order.c_str());
     if (!r.check.slice.empty()) std::printf("      slice: %s\n", r.check.slice.c_str());

@@ -126,6 +126,7 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
                         {"expected", check.expected == Direction::increasing ? "increasing" : "decreasing"},
                         {"tie_tolerance", check.tie_tolerance},
                         {"slice", check.slice},
+                        {"gate", check.gate},
                         {"cases", r.cases},
                         {"grades", r.grades},
                         {"values", [&] {
@@ -137,7 +138,7 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
                         {"spearman_el_true", r.spearman_el_true ? json(*r.spearman_el_true) : json(nullptr)},
                         {"broken", r.broken},
                         {"within_uncertainty", r.within_uncertainty}});
-    if (!r.monotone) {
+    if (!r.monotone && check.gate) {
       s.guard_passed = false;
       broken.push_back(check.slice.empty() ? check.quantity : check.quantity + " [" + check.slice + "]");
     }

@@ -151,9 +151,21 @@ TEST(ShippedProtocol, FixedLeafletStokes) {
   EXPECT_EQ(p.checks[1].cases.size(), 4u);
 }
 
+TEST(ShippedProtocol, TheSweepsRankTheGradesWithinEachSliceOfFlowAndAorta) {
+  const auto ci = study::read_protocol(kProtocols / "ci_sweep.json");
+  EXPECT_EQ(ci.cases.size(), 6u);
+  EXPECT_EQ(ci.checks.size(), 11u * 2);  // each check in the two aorta slices
+  const auto full = study::read_protocol(kProtocols / "validation_sweep.json");
+  ASSERT_EQ(full.cases.size(), 144u);
+  EXPECT_EQ(full.checks.size(), 15u * 9);  // 3 flows x 3 aortas
+  for (const auto& c : full.checks) EXPECT_EQ(c.cases.size(), 8u) << c.slice;
+  EXPECT_EQ(full.cases[1].companion_of, full.cases[0].name);
+}
+
 TEST(ShippedProtocol, RoundTripOfEveryCase) {
   int n = 0;
-  for (const char* file : {"stenosis_grades.json", "ci_quick.json", "fixed_leaflet_stokes.json"}) {
+  for (const char* file : {"stenosis_grades.json", "ci_quick.json", "fixed_leaflet_stokes.json", "ci_sweep.json",
+                           "validation_sweep.json"}) {
     for (const auto& c : study::read_protocol(kProtocols / file).cases) {
       EXPECT_EQ(c.resolved, study::to_json(c.config)) << c.name;
       const auto back = study::config_from_json(c.resolved, "x");
@@ -163,7 +175,7 @@ TEST(ShippedProtocol, RoundTripOfEveryCase) {
       ++n;
     }
   }
-  EXPECT_EQ(n, 11);
+  EXPECT_EQ(n, 11 + 6 + 2 * 72);  // the validation sweep's 72 cases have their companions
 }
 
 // ---- resolution, merge, sweep ------------------------------------------------------------------
