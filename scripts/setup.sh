@@ -9,7 +9,7 @@ packages=(g++ cmake make pkg-config
           libeigen3-dev libsuitesparse-dev libopenblas0-pthread
           nlohmann-json3-dev libcli11-dev libgtest-dev
           libopencv-dev libopencv-contrib-dev fonts-dejavu-core chromium
-          freefem++ bc)
+          freefem++ bc openmpi-bin libopenmpi-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -21,6 +21,17 @@ if(TARGET avs_reports)
   target_compile_definitions(avs_study PUBLIC AVS_HAVE_REPORTS=1)
 endif()
 target_compile_definitions(avs_study PUBLIC AVS_VERSION="${PROJECT_VERSION}")
+# Optional: the study on a cluster through MPI (study/mpi_run.hpp), when CMake finds it (Debian
+# openmpi-bin + libopenmpi-dev, installed by scripts/setup.sh); -DAVS_WITH_MPI=OFF to leave it out.
+option(AVS_WITH_MPI "run studies across MPI ranks (mpirun -n N study PROTOCOL)" ON)
+if(AVS_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(AVS_WITH_MPI AND MPI_CXX_FOUND)
+  target_link_libraries(avs_study PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(avs_study PUBLIC AVS_HAVE_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+  message(STATUS "study: MPI found (${MPI_CXX_LIBRARIES}): mpirun -n N study PROTOCOL")
+endif()
 
 add_executable(study main.cpp)
 target_link_libraries(study PRIVATE avs_study CLI11::CLI11)

@@ -17,6 +17,7 @@
 #include "study/case_runner.hpp"
 #include "study/protocol.hpp"
 #include "study/schema.hpp"
+#include "study/mpi_run.hpp"
 #include "study/study_run.hpp"
 
 // OpenBLAS's thread count, when OpenBLAS provides the BLAS (weak: absent with another BLAS).
@@ -27,6 +28,16 @@ int main(int argc, char** argv) {
   setenv("OPENBLAS_NUM_THREADS", "1", 1);
   setenv("OMP_NUM_THREADS", "1", 1);
   if (openblas_set_num_threads) openblas_set_num_threads(1);
+  // Under mpirun / srun every rank runs this program (study/mpi_run.hpp).
+  const bool mpi = study::launched_by_mpi();
+  if (mpi) study::mpi_begin(&argc, &argv);
+  struct MpiEnd {
+    bool on;
+    ~MpiEnd() {
+      if (on) study::mpi_end();
+    }
+  } mpi_end{mpi};
+  const bool driver = !mpi || study::mpi_rank() == 0;
 
   CLI::App app{"Aortic valve stenosis study harness: runs the cases of a JSON protocol (docs/protocols.md), computes "
                "the clinical indices next to the true energy loss, checks that they rank the stenosis grades, and "
@@ -59,6 +70,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (!driver && (report->parsed() || schema->parsed())) return 0;  // one rank writes
     if (report->parsed()) return study::rebuild_report(report_dir, quiet);
     if (schema->parsed()) {
       const std::string text = markdown ? study::markdown_key_tables() : study::protocol_json_schema().dump(2) + "\n";
@@ -75,6 +87,10 @@ int main(int argc, char** argv) {
     options.jobs = jobs;
     options.quiet = quiet;
     options.report = !no_report;
+    if (mpi && study::mpi_size() > 1) {
+      options.quiet = quiet || !driver;
+      return study::run_study_mpi(protocol, protocol_file, options);
+    }
     return study::run_study(protocol, protocol_file, options);
   } catch (const study::ProtocolError& e) {
     std::fprintf(stderr, "study: invalid protocol: %s\n", e.what());

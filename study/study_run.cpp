@@ -127,8 +127,7 @@ void write_report(const fs::path& output, bool quiet) {
 
 int run_study(const Protocol& protocol, const fs::path& protocol_file, const StudyOptions& options) {
   const auto study_start = Clock::now();
-  fs::create_directories(options.output);
-  write_json_atomically(options.output / "protocol.json", protocol.source);
+  prepare_study_folder(protocol, options.output);
   std::vector<CaseJob> jobs;
   for (const CaseSpec& c : protocol.cases) jobs.push_back({c, options.output / c.name});
 
@@ -261,14 +260,24 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
     return 130;
   }
   const double wall = std::chrono::duration<double>(Clock::now() - study_start).count();
+  return finish_study(protocol, protocol_file, options, wall, case_seconds, options.jobs);
+}
+
+void prepare_study_folder(const Protocol& protocol, const fs::path& output) {
+  fs::create_directories(output);
+  write_json_atomically(output / "protocol.json", protocol.source);
+}
+
+int finish_study(const Protocol& protocol, const fs::path& protocol_file, const StudyOptions& options, double wall,
+                 double case_seconds, int workers) {
   StudySummary summary = summarise_study(protocol, protocol_file, options.output);
-  summary.json["run"] = {{"wall_s", wall}, {"jobs", options.jobs}, {"worker_seconds", case_seconds}};
+  summary.json["run"] = {{"wall_s", wall}, {"jobs", workers}, {"worker_seconds", case_seconds}};
   write_summary(summary, options.output);
   if (!options.quiet) {
     char line[200];
     std::snprintf(line, sizeof(line), "wall time %.1f s, worker time %.1f s, %d workers: parallel efficiency %.2f", wall,
-                  case_seconds, options.jobs, wall > 0 ? case_seconds / wall / options.jobs : 0.0);
-    say(line);
+                  case_seconds, workers, wall > 0 ? case_seconds / wall / workers : 0.0);
+    std::printf("%s\n", line);
     print_verdict(summary);
   }
   if (options.report) write_report(options.output, options.quiet);

@@ -20,6 +20,12 @@ struct StudyOptions {
 // 3 a ranking is broken (all cases complete). Bad input is reported before (exit 2).
 int run_study(const Protocol& protocol, const std::filesystem::path& protocol_file, const StudyOptions& options);
 
+// The two ends every scheduler shares (the local workers, the MPI ranks): the study folder with
+// the protocol as read; then the summary, the verdict, the report and the exit code.
+void prepare_study_folder(const Protocol& protocol, const std::filesystem::path& output);
+int finish_study(const Protocol& protocol, const std::filesystem::path& protocol_file, const StudyOptions& options,
+                 double wall_s, double worker_seconds, int workers);
+
 // Rebuilds summary.json/csv and the report of an existing study folder (`study report DIR`):
 // nothing is run. Returns the same exit codes.
 int rebuild_report(const std::filesystem::path& output, bool quiet);
