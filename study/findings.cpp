@@ -164,10 +164,12 @@ json elco_bias(const std::vector<Case>& cases, const std::vector<Factor>& factor
   const std::string q = "does ELCo order the cases by the truth better than the Doppler EOA when the aorta size varies?";
   if (!find_factor(factors, kAorta)) return not_applicable(q, std::string(kAorta) + " is not varied");
   std::vector<double> truth, eoa, elco;
-  for (const Case& c : cases) {
-    truth.push_back(c.get("el_true"));
-    eoa.push_back(c.get("eoa_doppler"));
-    elco.push_back(c.get("elco"));
+  for (const Case& c : cases) {  // the cases where both are defined (ELCo is not when EOA >= A_A)
+    const double t = c.get("el_true"), a = c.get("eoa_doppler"), e = c.get("elco");
+    if (!std::isfinite(t) || !std::isfinite(a) || !std::isfinite(e)) continue;
+    truth.push_back(t);
+    eoa.push_back(a);
+    elco.push_back(e);
   }
   const auto d_eoa = indices::discordant_pairs(truth, eoa, -1, 0.01);
   const auto d_elco = indices::discordant_pairs(truth, elco, -1, 0.01);
