@@ -300,8 +300,10 @@ std::vector<Image> index_vs_truth(const StudyData& study, const CaseStyles& styl
                               ", Kendall τ_b = " + (std::isfinite(tau) ? fmt(tau, 3) : std::string("n/a")) +
                               " with el_true over " + std::to_string(a->value("n", 0)) + " cases");
       spec.subtitle.push_back("discordant pairs: " + std::to_string(a->value("discordant", 0)) + " of " +
-                              std::to_string(a->value("pairs", 0)) + " (" +
-                              std::to_string(a->value("discordant_beyond_uncertainty", 0)) + " beyond the error bars)");
+                              std::to_string(a->value("pairs", 0)) +
+                              (bars ? " (" + std::to_string(a->value("discordant_beyond_uncertainty", 0)) +
+                                          " beyond the error bars)"
+                                    : std::string(" (no error bars: uncertainty.mesh_ratio = 1)")));
     } else {
       const Json* ranked = nullptr;
       if (rankings)
