@@ -29,7 +29,7 @@ struct Series {
   Marker marker = Marker::none;
   int width = 3;
   std::vector<std::string> point_labels;  // optional text beside each point (scatter plots)
-  std::vector<double> x_error, y_error;   // optional error bars (± half-widths; non-finite: none)
+  std::vector<double> x_error{}, y_error{};  // optional error bars (± half-widths; non-finite: none)
 };
 
 struct VLine {
