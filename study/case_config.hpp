@@ -109,6 +109,7 @@ struct OutputConfig {
 
 struct LimitsConfig {
   double wall_time_s{};  // a case running longer fails with this reason
+  int memory_mb{};       // address-space limit of the case's worker process (0: none)
   bool operator==(const LimitsConfig&) const = default;
 };
 

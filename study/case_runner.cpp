@@ -195,16 +195,24 @@ CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress) {
     indices["grade"] = job.spec.grade ? json(*job.spec.grade) : json(nullptr);
     write_json_atomically(job.folder / "indices.json", indices);
     fs::remove(job.folder / "checkpoint.bin");
-    outcome.complete = true;
     outcome.runtime_s = runtime;
     write_json_atomically(job.folder / "status.json", status_json(job, CaseStatus::complete, "", runtime, outcome.steps));
+    outcome.complete = true;  // only once its status says so
+  } catch (const std::bad_alloc&) {
+    const int limit = job.spec.config.limits.memory_mb;
+    outcome.reason = limit > 0 ? "out of memory: the case needs more than limits.memory_mb = " + std::to_string(limit) +
+                                     " MB (raise it, or coarsen mesh.h)"
+                               : "out of memory";
   } catch (const std::exception& e) {
-    outcome.complete = false;
     outcome.reason = e.what();
+  }
+  if (!outcome.complete) {
     outcome.runtime_s = runtime;
+    if (outcome.reason.empty()) outcome.reason = "failed without a message";
     try {
       write_json_atomically(job.folder / "status.json", status_json(job, CaseStatus::failed, outcome.reason, runtime, 0));
-    } catch (const std::exception&) {
+    } catch (const std::exception& e) {
+      outcome.reason += "; and its failed status could not be recorded: " + std::string(e.what());
     }
   }
   return outcome;

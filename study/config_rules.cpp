@@ -180,6 +180,7 @@ void apply_rules(const Resolver& r, CaseConfig& c) {
   valve_rules(r, c);
   time_rules(r, c);
   section_rules(r, c);
+  size_rules(r, c);
   output_rules(r, c);
 }
 

@@ -17,5 +17,9 @@ double wall_height(const GeometryConfig& g, double x);
 bool varies_along_x(const GeometryConfig& g);
 
 void apply_rules(const Resolver& r, CaseConfig& c);
+// The sizes the case would allocate (steps, mesh cells, sections, samples) against the reader
+// limits (study/protocol_limits.hpp); study/config_size_rules.cpp. Part of apply_rules.
+void size_rules(const Resolver& r, const CaseConfig& c);
+double estimated_triangles(const CaseConfig& c);
 
 }  // namespace study::detail

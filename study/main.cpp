@@ -3,7 +3,8 @@
 // the ranking guard, and the HTML report; `study report DIR` rebuilds summary and report of an
 // existing study folder without running anything; `study schema` prints the protocol's JSON Schema
 // (for editors), `study schema --markdown` the key tables of docs/protocols.md.
-// Exit codes: 0 success, 1 a case failed, 2 invalid input or usage (nothing was run), 3 a broken ranking,
+// Exit codes: 0 success, 1 a case failed, 2 invalid input or usage, or an output folder that cannot be
+// used (read-only, or held by another study): nothing was run; 3 a broken ranking,
 // 130 interrupted (finished cases are kept, the others resume on a rerun).
 #include <CLI/CLI.hpp>
 #include <unistd.h>
@@ -17,6 +18,7 @@
 #include "study/case_runner.hpp"
 #include "study/protocol.hpp"
 #include "study/schema.hpp"
+#include "study/study_lock.hpp"
 #include "study/study_run.hpp"
 
 // OpenBLAS's thread count, when OpenBLAS provides the BLAS (weak: absent with another BLAS).
@@ -78,6 +80,9 @@ int main(int argc, char** argv) {
     return study::run_study(protocol, protocol_file, options);
   } catch (const study::ProtocolError& e) {
     std::fprintf(stderr, "study: invalid protocol: %s\n", e.what());
+    return 2;
+  } catch (const study::OutputFolderError& e) {
+    std::fprintf(stderr, "study: nothing was run: %s\n", e.what());
     return 2;
   } catch (const engine::InvalidInput& e) {
     std::fprintf(stderr, "study: invalid input: %s\n", e.what());

@@ -7,11 +7,14 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "study/protocol.hpp"
 #include "contract/quantities.hpp"
+#include "study/protocol_limits.hpp"
 
 namespace study {
 
@@ -61,6 +64,11 @@ void check_keys(const json& object, const std::string& path, const std::vector<s
       fail(join(path, key), "unknown key" + suggest(key, allowed));
 }
 
+std::string lowercase(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  return text;
+}
+
 const std::string kNameRule = "must match [A-Za-z0-9][A-Za-z0-9_.-]* (at most 64 characters)";
 
 // Case and protocol names become folder names.
@@ -69,9 +77,11 @@ void check_name(const std::string& name, const std::string& path, const std::str
   for (char ch : name)
     ok = ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' || ch == '-');
   if (!ok) fail(path, name, kNameRule + note);
-  std::string lower = name;
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  if (name.find("..") != std::string::npos) fail(path, name, "must not contain \"..\" (a folder name)" + note);
+  const std::string lower = lowercase(name);
   if (lower == "report") fail(path, name, "is reserved (the report folder)" + note);
+  for (const char* file : {"protocol.json", "summary.json", "summary.csv"})
+    if (lower == file) fail(path, name, std::string("is reserved (the study's ") + file + ")" + note);
 }
 
 std::string get_string(const json& object, const std::string& key, const std::string& path) {
@@ -145,12 +155,13 @@ Sweep read_sweep(const json& sweep) {
     }
     if (!list.is_array() || list.empty()) fail(path, list, "must be a non-empty array of values");
     std::vector<json> values;
+    std::map<std::string, std::size_t> seen;  // a value's identity (numbers by value: 1 = 1.0) -> index
     for (std::size_t i = 0; i < list.size(); ++i) {
       detail::check_parameter(key, list[i], index(path, i));
-      for (std::size_t k = 0; k < i; ++k)
-        if (list[k] == list[i] || (list[k].is_number() && list[i].is_number() &&
-                                   list[k].get<double>() == list[i].get<double>()))
-          fail(index(path, i), list[i], "duplicate value (also " + index(path, k) + ")");
+      const std::string identity =
+          list[i].is_number() ? "n" + detail::format_number(list[i].get<double>()) : "j" + list[i].dump();
+      const auto [it, fresh] = seen.emplace(identity, i);
+      if (!fresh) fail(index(path, i), list[i], "duplicate value (also " + index(path, it->second) + ")");
       values.push_back(list[i]);
     }
     s.parameters.push_back(key);
@@ -164,6 +175,34 @@ Sweep read_sweep(const json& sweep) {
   }
   if (sweep.contains("name")) s.prefix = get_string(sweep, "name", "sweep");
   return s;
+}
+
+// limits.max_cases (top level): the most cases the protocol may generate.
+long read_max_cases(const json& protocol) {
+  if (!protocol.contains("limits")) return ReaderLimits::default_max_cases;
+  const json& limits = protocol.at("limits");
+  if (!limits.is_object()) fail("limits", limits, "must be an object {\"max_cases\": ...}");
+  check_keys(limits, "limits", {"max_cases"});
+  if (!limits.contains("max_cases")) return ReaderLimits::default_max_cases;
+  const json& m = limits.at("max_cases");
+  const double x = m.is_number() ? m.get<double>() : NAN;
+  if (!(x >= 1 && x <= ReaderLimits::max_cases_ceiling && x == std::floor(x)))
+    fail("limits.max_cases", m, "must be an integer in [1, " + std::to_string(ReaderLimits::max_cases_ceiling) + "]");
+  return static_cast<long>(x);
+}
+
+// Refuses `count` cases (computed, not built) beyond limits.max_cases, naming `path`.
+void check_case_count(double count, long max_cases, const std::string& path, const std::string& what) {
+  if (count <= static_cast<double>(max_cases)) return;
+  std::string reason = what + " " + detail::format_number(count) + " cases: at most limits.max_cases = " +
+                       std::to_string(max_cases) + " are run";
+  if (count <= static_cast<double>(ReaderLimits::max_cases_ceiling))
+    reason += "; raise it with {\"limits\": {\"max_cases\": " + detail::format_number(count) +
+              "}} at the top level of the protocol";
+  else
+    reason += " (the limit can be raised to " + std::to_string(ReaderLimits::max_cases_ceiling) +
+              " at most: split the study)";
+  fail(path, reason);
 }
 
 // Cartesian product of the sweep on one draft (the first parameter varies slowest).
@@ -315,7 +354,8 @@ class DuplicateKeyGuard {
 Protocol parse_protocol(const json& protocol, const std::string& default_name) {
   if (!protocol.is_object())
     throw ProtocolError("", std::nullopt, std::string("a protocol must be a JSON object (found ") + protocol.type_name() + ")");
-  check_keys(protocol, "", {"schema_version", "name", "description", "base", "cases", "sweep", "checks"});
+  check_keys(protocol, "", {"schema_version", "name", "description", "limits", "base", "cases", "sweep", "checks"});
+  const long max_cases = read_max_cases(protocol);
   Protocol p;
   p.source = protocol;
 
@@ -349,6 +389,7 @@ Protocol parse_protocol(const json& protocol, const std::string& default_name) {
     const json& cases = protocol.at("cases");
     if (!cases.is_array()) fail("cases", cases, "must be an array of case objects");
     if (cases.empty()) fail("cases", cases, "must contain at least one case (omit \"cases\" to run the base)");
+    check_case_count(static_cast<double>(cases.size()), max_cases, "cases", "lists");
     std::vector<std::string> allowed = {"name", "grade"};
     for (const auto& s : detail::section_names()) allowed.push_back(s);
     for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -381,6 +422,10 @@ Protocol parse_protocol(const json& protocol, const std::string& default_name) {
   // sweep
   if (protocol.contains("sweep")) {
     const Sweep sweep = read_sweep(protocol.at("sweep"));
+    // The number of cases, as a product, before any is built.
+    double count = has_cases ? static_cast<double>(drafts.size()) : 1.0;
+    for (const auto& values : sweep.values) count *= static_cast<double>(values.size());
+    check_case_count(count, max_cases, "sweep.parameters", has_cases ? "with the cases, the sweep generates" : "generates");
     std::vector<Draft> expanded;
     if (has_cases) {
       if (sweep.prefix) fail("sweep.name", *sweep.prefix, "only for a sweep of the base (with \"cases\", each case's name is the prefix)");
@@ -410,11 +455,18 @@ Protocol parse_protocol(const json& protocol, const std::string& default_name) {
     drafts.push_back(std::move(base_draft));
   }
 
-  // unique names
-  for (std::size_t i = 0; i < drafts.size(); ++i)
-    for (std::size_t k = 0; k < i; ++k)
-      if (drafts[i].name == drafts[k].name)
-        fail(drafts[i].name_path, drafts[i].name, "duplicate case name (also " + drafts[k].where + ")");
+  // unique names, also up to letter case (they are folder names: case-insensitive file systems)
+  std::unordered_map<std::string, std::size_t> by_name;
+  for (std::size_t i = 0; i < drafts.size(); ++i) {
+    const auto [it, fresh] = by_name.emplace(lowercase(drafts[i].name), i);
+    if (fresh) continue;
+    const Draft& other = drafts[it->second];
+    if (other.name == drafts[i].name)
+      fail(drafts[i].name_path, drafts[i].name, "duplicate case name (also " + other.where + ")");
+    fail(drafts[i].name_path, drafts[i].name,
+         "equals the case name \"" + other.name + "\" up to letter case (also " + other.where +
+             "): case names are folder names, which collide on case-insensitive file systems");
+  }
 
   // resolve (one case at a time: the first invalid case stops the study)
   const bool several = drafts.size() > 1;
@@ -447,7 +499,15 @@ Protocol read_protocol(const std::filesystem::path& file) {
   if (!in || in.bad()) {
     throw ProtocolError("", std::nullopt, std::string("cannot read the protocol: ") + std::strerror(errno), name);
   }
-  const std::string content = text.str();
+  try {
+    return parse_protocol_text(text.str(), file.stem().string());
+  } catch (const ProtocolError& e) {
+    throw e.in_file(name);
+  }
+}
+
+Protocol parse_protocol_text(const std::string& content, const std::string& default_name) {
+  check_text_limits(content);
   json j;
   try {
     j = json::parse(content, DuplicateKeyGuard{});
@@ -471,8 +531,7 @@ Protocol read_protocol(const std::filesystem::path& file) {
     }
     throw ProtocolError("", std::nullopt,
                         "invalid JSON at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " +
-                            message,
-                        name);
+                            message);
   } catch (const json::out_of_range& e) {
     // A number beyond double (1e400): nlohmann names the token, not its position.
     std::string message = e.what();
@@ -488,15 +547,9 @@ Protocol read_protocol(const std::filesystem::path& file) {
         where = " at line " + std::to_string(line) + ", column " + std::to_string(column);
       }
     }
-    throw ProtocolError("", std::nullopt, "invalid JSON" + where + ": " + message, name);
-  } catch (const ProtocolError& e) {
-    throw e.in_file(name);
+    throw ProtocolError("", std::nullopt, "invalid JSON" + where + ": " + message);
   }
-  try {
-    return parse_protocol(j, file.stem().string());
-  } catch (const ProtocolError& e) {
-    throw e.in_file(name);
-  }
+  return parse_protocol(j, default_name);
 }
 
 }  // namespace study

@@ -67,6 +67,9 @@ struct Protocol {
 // Unreadable file, bad JSON syntax (with line and column), duplicate object keys and every
 // validation error -> ProtocolError with file() set.
 Protocol read_protocol(const std::filesystem::path& file);
+// The text of a protocol file: the reader limits (study/protocol_limits.hpp), the JSON syntax,
+// duplicate keys, then parse_protocol. Errors have no file() (read_protocol adds it).
+Protocol parse_protocol_text(const std::string& content, const std::string& default_name);
 // default_name: the protocol's name when it has no "name" (read_protocol: the file stem).
 Protocol parse_protocol(const nlohmann::json& protocol, const std::string& default_name);
 
@@ -103,7 +106,8 @@ CaseConfig resolve_config(const nlohmann::json& merged, const Origins& origins,
 std::string suggest(std::string_view word, const std::vector<std::string>& candidates);
 // Shortest round-trip decimal form ("45", "0.5", "1e-05").
 std::string format_number(double value);
-// Path join: join("base", "valve") = "base.valve", join("", "valve") = "valve".
+// Path join: join("base", "valve") = "base.valve", join("", "valve") = "valve"; an empty key is
+// shown quoted: join("base", "") = "base[\"\"]".
 std::string join(const std::string& prefix, const std::string& key);
 
 }  // namespace detail

@@ -165,6 +165,7 @@ std::string format_number(double value) {
 }
 
 std::string join(const std::string& prefix, const std::string& key) {
+  if (key.empty()) return prefix + "[\"\"]";
   return prefix.empty() ? key : prefix + "." + key;
 }
 
@@ -206,6 +207,10 @@ void check_section(const std::string& section, const json& value, const std::str
   if (!value.is_object()) throw ProtocolError(path, value, "must be an object (a configuration section)");
   for (const auto& [key, v] : value.items()) {
     const Parameter* p = find_parameter(section + "." + key);
+    if (!p && section == "limits" && key == "max_cases")
+      throw ProtocolError(join(path, key), std::nullopt,
+                          "unknown key: limits.max_cases is protocol-wide, set it at the top level "
+                          "({\"limits\": {\"max_cases\": N}} beside \"base\")");
     if (!p) throw ProtocolError(join(path, key), std::nullopt, "unknown key" + suggest(key, keys_of(section)));
     check_value(*p, v, join(path, key));
   }

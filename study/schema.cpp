@@ -217,7 +217,7 @@ std::vector<Parameter> build_schema() {
              {"time.mode", "transient", "", "", "time stepping, or one steady Stokes solve",
               "steady: fluid.convection false, valve.mode fixed or none, inlet.kind constant"}),
       number(&C::time, &TimeConfig::dt, {"time.dt", 1e-3, "(0, 0.1]", "s", "time step"}),
-      integer(&C::time, &TimeConfig::cycles, {"time.cycles", 5, "[1, inf)", "1", "simulated periods of the pulse"}),
+      integer(&C::time, &TimeConfig::cycles, {"time.cycles", 5, "[1, 1000]", "1", "simulated periods of the pulse"}),
       number(&C::time, &TimeConfig::periodicity,
              {"time.periodicity", 0.0, "[0, 0.5]", "1",
               "stop when the compared indices of two consecutive cycles agree within this relative tolerance (0: run time.cycles cycles)",
@@ -249,6 +249,10 @@ std::vector<Parameter> build_schema() {
       // limits
       number(&C::limits, &LimitsConfig::wall_time_s,
              {"limits.wall_time_s", 3600.0, "(0, inf)", "s", "a case running longer fails with this reason"}),
+      integer(&C::limits, &LimitsConfig::memory_mb,
+              {"limits.memory_mb", 4096, "[0, 1048576]", "MB",
+               "address-space limit of the case's worker process (setrlimit RLIMIT_AS): a case needing more fails "
+               "with this reason instead of swapping the machine (0: no limit; not applied in sanitizer builds)"}),
   };
 }
 
@@ -409,6 +413,16 @@ nlohmann::json protocol_json_schema() {
        {{"schema_version", {{"const", 1}}},
         {"name", {{"type", "string"}, {"pattern", kNamePattern}, {"maxLength", 64}}},
         {"description", {{"type", "string"}}},
+        {"limits",
+         {{"type", "object"},
+          {"additionalProperties", false},
+          {"properties",
+           {{"max_cases",
+             {{"type", "integer"},
+              {"minimum", 1},
+              {"maximum", 100000},
+              {"default", 1000},
+              {"description", "the most cases the protocol may generate (counted before any is built)"}}}}}}},
         {"base", {{"$ref", "#/$defs/configuration"}}},
         {"cases",
          {{"type", "array"},

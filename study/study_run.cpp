@@ -2,9 +2,12 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -12,12 +15,14 @@
 #include <cstring>
 #include <deque>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "engine/common/errors.hpp"
 #include "contract/case_status.hpp"
 #include "study/case_runner.hpp"
 #include "study/json_io.hpp"
+#include "study/study_lock.hpp"
 #include "study/summary.hpp"
 #if AVS_HAVE_REPORTS
 #include "reports/report.hpp"
@@ -31,6 +36,18 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 volatile std::sig_atomic_t g_interrupted = 0;
 void on_interrupt(int signal) { g_interrupted = signal; }
 
@@ -42,7 +59,34 @@ struct Worker {
   Clock::time_point start;
   CaseProgress progress;
   std::string buffer;
+  std::optional<std::string> outcome;  // the worker's last line: "" complete, else the reason
 };
+
+// Lines from a worker: "P time t_end step steps steps_per_second" (progress) and, last,
+// "O 1" (complete) or "O 0 <reason>" (failed).
+void take_lines(Worker& w) {
+  std::size_t newline;
+  while ((newline = w.buffer.find('\n')) != std::string::npos) {
+    const std::string line = w.buffer.substr(0, newline);
+    w.buffer.erase(0, newline + 1);
+    CaseProgress p;
+    if (line.rfind("O ", 0) == 0) {
+      w.outcome = line.size() > 2 && line[2] == '1' ? std::string() : (line.size() > 4 ? line.substr(4) : std::string());
+    } else if (std::sscanf(line.c_str(), "P %lf %lf %ld %ld %lf", &p.time, &p.t_end, &p.step, &p.steps,
+                           &p.steps_per_second) == 5) {
+      w.progress = p;
+    }
+  }
+}
+
+void write_all(int fd, const std::string& text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = write(fd, text.data() + done, text.size() - done);
+    if (n <= 0) return;  // the driver is gone: the files tell
+    done += static_cast<std::size_t>(n);
+  }
+}
 
 std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "--:--";
@@ -65,10 +109,19 @@ std::string progress_line(const std::string& name, const CaseProgress& p) {
   return text;
 }
 
-// The child's side: run the case, send progress, exit with 0 (complete) or 1.
-[[noreturn]] void worker_main(const CaseJob& job, int fd) {
+// The child's side: die with the driver, limit the address space, run the case, send progress
+// and the outcome, exit with 0 (complete) or 1.
+[[noreturn]] void worker_main(const CaseJob& job, int fd, pid_t driver) {
   signal(SIGINT, SIG_DFL);
   signal(SIGTERM, SIG_DFL);
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != driver) _exit(1);  // the driver died before prctl
+  const int memory_mb = job.spec.config.limits.memory_mb;
+  // ASan reserves terabytes of address space for its shadow: a limit would fail every allocation.
+  if (memory_mb > 0 && !kAddressSanitizer) {
+    const rlimit limit{static_cast<rlim_t>(memory_mb) << 20, static_cast<rlim_t>(memory_mb) << 20};
+    setrlimit(RLIMIT_AS, &limit);
+  }
   const CaseOutcome outcome = run_case(job, [fd](const CaseProgress& p) {
     char line[160];
     const int n = std::snprintf(line, sizeof(line), "P %.17g %.17g %ld %ld %.17g\n", p.time, p.t_end, p.step, p.steps,
@@ -76,6 +129,10 @@ std::string progress_line(const std::string& name, const CaseProgress& p) {
     if (write(fd, line, n) < 0) { /* the parent is gone: keep computing, the files tell */
     }
   });
+  std::string reason = outcome.reason;
+  std::replace(reason.begin(), reason.end(), '\n', ' ');
+  if (!outcome.complete && reason.empty()) reason = "no reason given (a bug: please report it)";
+  write_all(fd, outcome.complete ? "O 1\n" : "O 0 " + reason + "\n");
   close(fd);
   _exit(outcome.complete ? 0 : 1);
 }
@@ -95,6 +152,7 @@ void mark_dead(const CaseJob& job, const std::string& reason) {
 int exit_code(const StudySummary& s) { return !s.all_complete ? 1 : (!s.guard_passed ? 3 : 0); }
 
 void print_verdict(const StudySummary& s) {
+  const int code = exit_code(s);
   std::printf("\nranking guard (expected direction against the grade; Spearman with el_true):\n");
   for (const RankingResult& r : s.rankings) {
     std::string order;
@@ -106,7 +164,9 @@ void print_verdict(const StudySummary& s) {
                 order.c_str());
     for (const std::string& b : r.broken) std::printf("      broken: %s\n", b.c_str());
   }
-  std::printf("guard: %s\n", s.guard_passed ? "every ranking holds" : "BROKEN rankings (exit code 3)");
+  if (s.guard_passed) std::printf("guard: every ranking holds%s\n", code == 1 ? " (exit code 1: a case failed)" : "");
+  else if (code == 3) std::printf("guard: BROKEN rankings (exit code 3)\n");
+  else std::printf("guard: BROKEN rankings (exit code %d: a case failed, which takes precedence)\n", code);
 }
 
 void write_report(const fs::path& output, bool quiet) {
@@ -125,8 +185,17 @@ void write_report(const fs::path& output, bool quiet) {
 
 int run_study(const Protocol& protocol, const fs::path& protocol_file, const StudyOptions& options) {
   const auto study_start = Clock::now();
-  fs::create_directories(options.output);
-  write_json_atomically(options.output / "protocol.json", protocol.source);
+  g_interrupted = 0;
+  struct sigaction action {};
+  action.sa_handler = on_interrupt;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  const StudyLock lock(options.output);
+  try {
+    write_json_atomically(options.output / "protocol.json", protocol.source);
+  } catch (const std::exception& e) {
+    throw OutputFolderError(e.what());
+  }
   std::vector<CaseJob> jobs;
   for (const CaseSpec& c : protocol.cases) jobs.push_back({c, options.output / c.name});
 
@@ -146,12 +215,8 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
     else queue.push_back(j);
   }
 
-  struct sigaction action {};
-  action.sa_handler = on_interrupt;
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-
   std::vector<Worker> running;
+  std::optional<Clock::time_point> interrupted_at;
   double case_seconds = 0;
   auto last_log = Clock::now();
   int drawn_lines = 0;
@@ -167,7 +232,7 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
       if (pid == 0) {
         close(fds[0]);
         for (const Worker& w : running) close(w.fd);
-        worker_main(jobs[j], fds[1]);
+        worker_main(jobs[j], fds[1], getppid());
       }
       close(fds[1]);
       Worker w;
@@ -179,7 +244,12 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
       if (!terminal) say("  " + jobs[j].spec.name + ": started");
     }
     if (g_interrupted) {
-      for (const Worker& w : running) kill(w.pid, SIGTERM);
+      // No new case starts; the running ones stop now (SIGTERM, then SIGKILL after 10 s).
+      queue.clear();
+      if (!interrupted_at) interrupted_at = Clock::now();
+      const bool overdue = Clock::now() - *interrupted_at > std::chrono::seconds(10);
+      for (const Worker& w : running) kill(w.pid, overdue ? SIGKILL : SIGTERM);
+      if (running.empty()) break;
     }
     std::vector<pollfd> fds;
     for (const Worker& w : running) fds.push_back({w.fd, POLLIN, 0});
@@ -189,15 +259,7 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
       char buffer[4096];
       const ssize_t n = read(running[k].fd, buffer, sizeof(buffer));
       if (n > 0) running[k].buffer.append(buffer, n);
-      std::size_t newline;
-      while ((newline = running[k].buffer.find('\n')) != std::string::npos) {
-        const std::string line = running[k].buffer.substr(0, newline);
-        running[k].buffer.erase(0, newline + 1);
-        CaseProgress p;
-        if (std::sscanf(line.c_str(), "P %lf %lf %ld %ld %lf", &p.time, &p.t_end, &p.step, &p.steps,
-                        &p.steps_per_second) == 5)
-          running[k].progress = p;
-      }
+      take_lines(running[k]);
     }
     // Finished workers, and hung ones past their wall-time limit (+ a minute of grace: the case
     // itself stops cleanly at its limit after a step; this catches a step that never ends).
@@ -212,6 +274,10 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
         ++k;
         continue;
       }
+      // The rest of what it wrote (its outcome line may still be in the pipe).
+      char rest[4096];
+      for (ssize_t n; (n = read(w.fd, rest, sizeof(rest))) > 0;) w.buffer.append(rest, n);
+      take_lines(w);
       close(w.fd);
       case_seconds += elapsed;
       std::string line = "  " + job.spec.name + ": ";
@@ -223,15 +289,14 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
                                        : std::string("worker terminated by signal ") + strsignal(sig);
         if (!g_interrupted) mark_dead(job, reason);
         line += g_interrupted ? "interrupted (resumes from its checkpoint on a rerun)" : "FAILED: " + reason;
+      } else if (w.outcome && w.outcome->empty()) {
+        line += "complete in " + format_duration(elapsed);
+      } else if (w.outcome) {
+        line += "FAILED: " + *w.outcome;
       } else {
-        try {
-          const json s = read_json_file(job.folder / "status.json");
-          line += contract::parse_case_status(s.value("status", "")) == contract::CaseStatus::complete
-                      ? "complete in " + format_duration(s.value("runtime_s", 0.0))
-                      : "FAILED: " + s.value("reason", std::string("?"));
-        } catch (const std::exception& e) {
-          line += std::string("FAILED: ") + e.what();
-        }
+        line += "FAILED: the worker exited with status " + std::to_string(WEXITSTATUS(status)) +
+                " without reporting an outcome";
+        mark_dead(job, "the worker exited without reporting an outcome");
       }
       finished_lines.push_back(line);
       running.erase(running.begin() + static_cast<long>(k));
@@ -274,6 +339,7 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
 }
 
 int rebuild_report(const fs::path& output, bool quiet) {
+  const StudyLock lock(output);
   const json source = read_json_file(output / "protocol.json");
   const json previous = read_json_file(output / "summary.json");
   const std::string file = previous.at("protocol").value("file", "");

@@ -570,7 +570,7 @@ TEST(ProtocolErrors, CouplingAndTime) {
   EXPECT_ERROR(one_case({{"coupling", {{"acceleration", "anderson"}}}}),
                "cases[0].coupling.acceleration = \"anderson\": must be one of \"aitken\", \"constant\"");
   EXPECT_ERROR(one_case({{"time", {{"dt", 0.2}}}}), "cases[0].time.dt = 0.2: must lie in (0, 0.1]");
-  EXPECT_ERROR(one_case({{"time", {{"cycles", 0}}}}), "cases[0].time.cycles = 0: must be at least 1");
+  EXPECT_ERROR(one_case({{"time", {{"cycles", 0}}}}), "cases[0].time.cycles = 0: must lie in [1, 1000]");
   EXPECT_ERROR(one_case({{"time", {{"t_end", 3.0}}}}), "cases[0].time.t_end = 3.0: is derived for a periodic inlet");
   EXPECT_EQ(error_of(one_case({{"time", {{"t_end", 4.0}}}})), "");  // consistent: accepted
   EXPECT_ERROR(one_case({{"inlet", {{"kind", "constant"}}}}),
