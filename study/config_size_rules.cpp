@@ -19,9 +19,8 @@ namespace {
 std::string num(double v) { return format_number(v); }
 // A count for a message: "4000000000001" or, past 1e15, "4e+300".
 std::string count(double v) {
-  if (std::abs(v) < 1e15) return format_number(std::round(v));
   char text[32];
-  std::snprintf(text, sizeof(text), "%.3g", v);
+  std::snprintf(text, sizeof(text), std::abs(v) < 1e15 ? "%.0f" : "%.3g", v);
   return text;
 }
 

@@ -194,10 +194,11 @@ long read_max_cases(const json& protocol) {
 // Refuses `count` cases (computed, not built) beyond limits.max_cases, naming `path`.
 void check_case_count(double count, long max_cases, const std::string& path, const std::string& what) {
   if (count <= static_cast<double>(max_cases)) return;
-  std::string reason = what + " " + detail::format_number(count) + " cases: at most limits.max_cases = " +
+  const std::string cases = count < 1e15 ? std::to_string(static_cast<long long>(count)) : detail::format_number(count);
+  std::string reason = what + " " + cases + " cases: at most limits.max_cases = " +
                        std::to_string(max_cases) + " are run";
   if (count <= static_cast<double>(ReaderLimits::max_cases_ceiling))
-    reason += "; raise it with {\"limits\": {\"max_cases\": " + detail::format_number(count) +
+    reason += "; raise it with {\"limits\": {\"max_cases\": " + cases +
               "}} at the top level of the protocol";
   else
     reason += " (the limit can be raised to " + std::to_string(ReaderLimits::max_cases_ceiling) +

@@ -45,7 +45,7 @@ void check_text_limits(std::string_view text) {
       const std::size_t length = end - i - 1;
       const bool is_key = !frames.empty() && !frames.back().is_array && frames.back().expect_key;
       if (length > ReaderLimits::string_bytes) {
-        const std::string where = path_of(frames, frames.size());
+        const std::string where = path_of(frames, is_key ? frames.size() - 1 : frames.size());
         refuse(where, std::string(is_key ? "a key" : "a string") + " of " + std::to_string(length) +
                           " bytes: at most " + std::to_string(ReaderLimits::string_bytes) + " are allowed");
       }
