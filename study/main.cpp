@@ -25,6 +25,7 @@
 extern "C" void openblas_set_num_threads(int) __attribute__((weak));
 
 int main(int argc, char** argv) {
+  study::install_interrupt_handlers();
   // One worker per core, each single-threaded: the BLAS must not spawn threads of its own.
   setenv("OPENBLAS_NUM_THREADS", "1", 1);
   setenv("OMP_NUM_THREADS", "1", 1);

@@ -183,13 +183,16 @@ void write_report(const fs::path& output, bool quiet) {
 
 }  // namespace
 
-int run_study(const Protocol& protocol, const fs::path& protocol_file, const StudyOptions& options) {
-  const auto study_start = Clock::now();
-  g_interrupted = 0;
+void install_interrupt_handlers() {
   struct sigaction action {};
   action.sa_handler = on_interrupt;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+}
+
+int run_study(const Protocol& protocol, const fs::path& protocol_file, const StudyOptions& options) {
+  const auto study_start = Clock::now();
+  install_interrupt_handlers();
   const StudyLock lock(options.output);
   try {
     write_json_atomically(options.output / "protocol.json", protocol.source);

@@ -16,6 +16,11 @@ struct StudyOptions {
   bool report = true;             // write the HTML report at the end
 };
 
+// SIGINT and SIGTERM set a flag instead of ending the driver: running cases are stopped, queued
+// ones are not started, and run_study returns 130. main() installs it first, so that a signal
+// while the protocol is read also ends in 130; run_study installs it too.
+void install_interrupt_handlers();
+
 // Exit codes (docs/protocols.md): 0 all complete and every ranking holds, 1 a case failed,
 // 3 a ranking is broken (all cases complete). Bad input is reported before (exit 2).
 int run_study(const Protocol& protocol, const std::filesystem::path& protocol_file, const StudyOptions& options);
