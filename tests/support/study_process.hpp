@@ -35,7 +35,7 @@ inline nlohmann::json small_study_protocol() {
     "cases": [{"name": "g1", "grade": 1, "valve": {"block_deg": 80}},
               {"name": "g2", "grade": 2, "valve": {"block_deg": 84}},
               {"name": "g3", "grade": 3, "valve": {"block_deg": 88}}],
-    "checks": [{"quantity": "dissipation_cycle", "expected": "increasing", "tie_tolerance": 0}]
+    "checks": [{"quantity": "dissipation_cycle", "expected": "decreasing", "tie_tolerance": 0}]
   })");
 }
 

@@ -24,6 +24,10 @@ class StudyInterruptions : public ::testing::Test {
     StudyProcess run({protocol_, "-o", reference_.string(), "-j", "2", "--no-report"}, reference_.string() + ".log");
     reference_code_ = run.wait(600);
   }
+  static void TearDownTestSuite() {
+    fs::remove_all(reference_);
+    fs::remove(protocol_);
+  }
   // A run of the folder at -j 1 (cases queue behind each other).
   static StudyProcess start(const fs::path& folder) {
     return StudyProcess({protocol_, "-o", folder.string(), "-j", "1", "--no-report"}, folder.string() + ".log");
@@ -59,6 +63,7 @@ TEST_F(StudyInterruptions, SigintAndSigtermWithQueuedCasesExit130Promptly) {
     EXPECT_NE(run.output().find("interrupted"), std::string::npos) << run.output();
     EXPECT_FALSE(has(folder / "g3")) << "a queued case was started after the signal";
     EXPECT_TRUE(lock_is_free(folder));
+    fs::remove_all(folder);
   }
 }
 
@@ -109,4 +114,5 @@ TEST_F(StudyInterruptions, KilledAtSeveralMomentsTheRerunsEndWithTheSameNumbers)
   StudyProcess last = start(folder);
   EXPECT_EQ(last.wait(600), reference_code_) << last.output();
   EXPECT_EQ(summary_numbers(folder), summary_numbers(reference_));
+  fs::remove_all(folder);
 }
