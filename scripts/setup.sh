@@ -8,7 +8,8 @@ cd "$(dirname "$0")/.."
 packages=(g++ cmake make pkg-config
           libeigen3-dev libsuitesparse-dev libopenblas0-pthread
           nlohmann-json3-dev libcli11-dev libgtest-dev
-          libopencv-dev libopencv-contrib-dev fonts-dejavu-core chromium)
+          libopencv-dev libopencv-contrib-dev fonts-dejavu-core chromium
+          clang libclang-rt-dev)  # clang + libFuzzer: scripts/fuzz.sh, scripts/test_sanitize.sh
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -4,6 +4,15 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 file(GLOB STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM STUDY_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+# avs_protocol: the protocol reader alone (schema table, limits, rules, the engine's checks), so
+# that the fuzz target (fuzz/) links no more than the reader and the engine.
+set(PROTOCOL_SOURCES protocol.cpp protocol_config.cpp protocol_limits.cpp schema.cpp config_rules.cpp
+                     config_size_rules.cpp to_engine.cpp)
+list(TRANSFORM PROTOCOL_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+list(REMOVE_ITEM STUDY_SOURCES ${PROTOCOL_SOURCES})
+add_library(avs_protocol ${PROTOCOL_SOURCES})
+target_include_directories(avs_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(avs_protocol PUBLIC avs_engine avs_contract nlohmann_json::nlohmann_json)
 # The code version the results are stamped with: project version + hash of the sources.
 set(CODE_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/study/code_version.hpp)
 add_custom_target(avs_code_version
@@ -15,7 +24,7 @@ add_library(avs_study ${STUDY_SOURCES})
 add_dependencies(avs_study avs_code_version)
 target_include_directories(avs_study PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(avs_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(avs_study PUBLIC avs_engine avs_indices avs_contract nlohmann_json::nlohmann_json)
+target_link_libraries(avs_study PUBLIC avs_protocol avs_engine avs_indices avs_contract nlohmann_json::nlohmann_json)
 if(TARGET avs_reports)
   target_link_libraries(avs_study PUBLIC avs_reports)
   target_compile_definitions(avs_study PUBLIC AVS_HAVE_REPORTS=1)

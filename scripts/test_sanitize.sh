@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The unit tests, the contract tests and the study contract test built with AddressSanitizer +
+# UndefinedBehaviorSanitizer (clang, -O1, build-asan/) and run; any sanitizer report fails the
+# test that triggers it (-fno-sanitize-recover, ASan aborts). Left out: the report browser test
+# (it drives Chromium, a separate program that is not instrumented) and the verification tests
+# (valve dynamics, convergence: minutes each at ASan speed), which scripts/test.sh runs unsanitized.
+# Time on the 2-core CI machine: docs/robustness.md.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/configure_asan.sh
+targets=()
+for f in tests/unit/*/test_*.cpp; do
+  name="$(basename "$f" .cpp)"
+  [ "$name" = test_report_browser ] && continue
+  targets+=("$name")
+done
+targets+=(test_study_contract)
+cmake --build build-asan -j "$(nproc)" --target study "${targets[@]}"
+# Each executable is one GoogleTest binary, run from its build folder as ctest would.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export OPENBLAS_NUM_THREADS=1
+failed=()
+for t in "${targets[@]}"; do
+  if ! (cd build-asan/tests && "./$t" --gtest_brief=1 > "../$t.log" 2>&1); then
+    failed+=("$t")
+    tail -40 "build-asan/$t.log"
+  fi
+done
+echo "sanitized tests: ${#targets[@]} executables, ${#failed[@]} failed ${failed[*]:-}"
+[ ${#failed[@]} -eq 0 ]
