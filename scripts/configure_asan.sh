@@ -12,5 +12,5 @@ for p in clang libclang-rt-dev; do
     apt-get update -qq && apt-get install -y -qq --no-install-recommends clang libclang-rt-dev > /dev/null
   fi
 done
-cmake -S . -B build-asan -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
+cmake -S . -B build-asan -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DAVS_SANITIZE=ON -DAVS_FUZZ=ON -DAVS_BUILD_BENCH=OFF > /dev/null
