@@ -230,12 +230,13 @@ int run_study(const Protocol& protocol, const fs::path& protocol_file, const Stu
       int fds[2];
       if (pipe(fds) != 0) throw engine::Error(std::string("pipe: ") + std::strerror(errno));
       std::fflush(nullptr);
+      const pid_t driver = getpid();
       const pid_t pid = fork();
       if (pid < 0) throw engine::Error(std::string("fork: ") + std::strerror(errno));
       if (pid == 0) {
         close(fds[0]);
         for (const Worker& w : running) close(w.fd);
-        worker_main(jobs[j], fds[1], getppid());
+        worker_main(jobs[j], fds[1], driver);
       }
       close(fds[1]);
       Worker w;

@@ -112,7 +112,6 @@ TEST_F(StudyEnvironment, AWorkerPastItsMemoryLimitFailsAloneWithTheReason) {
   // 450 MB runs this h = 1/16 case): 100 MB stands for an oversized mesh on a small machine.
   nlohmann::json protocol = small_study_protocol();
   protocol["cases"][1]["limits"] = {{"memory_mb", 100}};
-  protocol.erase("checks");
   const fs::path file = scratch("memory_protocol").string() + ".json", folder = scratch("memory");
   std::ofstream(file) << protocol.dump();
   StudyProcess run({file.string(), "-o", folder.string(), "-j", "2", "--no-report"}, folder.string() + ".log");
@@ -120,6 +119,9 @@ TEST_F(StudyEnvironment, AWorkerPastItsMemoryLimitFailsAloneWithTheReason) {
   EXPECT_NE(run.output().find("g2: FAILED: out of memory: the case needs more than limits.memory_mb = 100 MB"),
             std::string::npos)
       << run.output();
+  // The terminal told "exit code 3" when the exit code was 1.
+  EXPECT_EQ(run.output().find("(exit code 3)"), std::string::npos) << run.output();
+  EXPECT_NE(run.output().find("(exit code 1: a case failed"), std::string::npos) << run.output();
   for (const char* done : {"g1", "g3"})
     EXPECT_NE(read_text(folder / done / "status.json").find("\"complete\""), std::string::npos) << done;
   fs::remove_all(folder);
