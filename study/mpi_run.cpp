@@ -16,6 +16,7 @@
 #include "contract/case_status.hpp"
 #include "study/case_runner.hpp"
 #include "study/json_io.hpp"
+#include "study/study_lock.hpp"
 #endif
 
 namespace study {
@@ -84,6 +85,7 @@ int run_study_mpi(const Protocol& protocol, const std::filesystem::path& protoco
       std::fflush(stdout);
     }
   };
+  const StudyLock lock(options.output);  // one study per folder, as with local workers
   prepare_study_folder(protocol, options.output);
   const int workers = mpi_size() - 1;
   say("study " + protocol.name + ": " + std::to_string(jobs.size()) + " cases, " + std::to_string(workers) +
