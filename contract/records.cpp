@@ -9,7 +9,7 @@ namespace {
 constexpr std::string_view power = "erg/(s cm)";
 
 using S = StepRecord;
-const std::array<Field<S>, 31> kSeries{{
+const std::array<Field<S>, 33> kSeries{{
     {"step", "1", &S::step, "time step index n (t = t0 + n dt)"},
     {"t", "s", &S::t, "time"},
     {"p_in", "dyn/cm^2", &S::p_in, "imposed inlet pressure"},
@@ -30,6 +30,8 @@ const std::array<Field<S>, 31> kSeries{{
     {"P_valve", power, &S::P_valve, "power given by the fluid to the structure"},
     {"D_time", power, &S::D_time, "dissipation of the time scheme"},
     {"D_pstab", power, &S::D_pstab, "pressure-stabilisation dissipation S(p, p)"},
+    {"D_pstab_cut_minus", power, &S::D_pstab_cut_minus, "part of D_pstab on the minus side (level set < 0) of the triangles cut by an enriched surface"},
+    {"D_pstab_cut_plus", power, &S::D_pstab_cut_plus, "part of D_pstab on the plus side (level set >= 0) of the triangles cut by an enriched surface"},
     {"D_supg", power, &S::D_supg, "SUPG work"},
     {"D_backflow", power, &S::D_backflow, "backflow-stabilisation dissipation"},
     {"D_struct", power, &S::D_struct, "numerical dissipation of the structure scheme"},

@@ -40,6 +40,7 @@ struct StepRecord {
   double P_visc = 0;                   // viscous dissipation
   double P_valve = 0;                  // power given by the fluid to the structure
   double D_time = 0, D_pstab = 0, D_supg = 0, D_backflow = 0;  // numerical dissipation by source
+  double D_pstab_cut_minus = 0, D_pstab_cut_plus = 0;  // the part of D_pstab on each side of the cut triangles
   double D_struct = 0;                 // the structure scheme's numerical dissipation
   double P_clamp = 0;                  // kinetic energy removed by the stops, per unit time
   double P_num = 0;                    // what the named terms leave unexplained (zero to solver precision)

@@ -2,6 +2,7 @@
 // Energy bookkeeping of one fluid step (SPEC §3), per unit depth [erg/(s cm)], each term
 // evaluated from the very matrices the scheme solved, tested with v = u^{n+1}, q = p^{n+1}.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace engine {
@@ -24,7 +25,11 @@ struct EnergyBudget {
   double kinetic_energy = 0.0;          // E_k^{n+1} = rho/2 |u|^2 integrated (consistent mass)
   double kinetic_energy_rate = 0.0;     // (E_k^{n+1} - E_k^n)/dt
   double viscous_dissipation = 0.0;     // P_visc
-  double pressure_stabilisation = 0.0;  // S(p, p) >= 0
+  double pressure_stabilisation = 0.0;  // S(p, p) >= 0 over the triangles not cut by an enriched surface
+  // S(p, p) of the enriched pressure on the sub-triangles of the cut triangles, per side (side 0:
+  // level set < 0, side 1: >= 0; engine/immersed/pressure_enrichment.hpp); 0 without enrichment.
+  double pressure_stabilisation_cut_minus = 0.0;
+  double pressure_stabilisation_cut_plus = 0.0;
   double supg_work = 0.0;               // supg(w; u, p, u) (sign-indefinite)
   double time_dissipation = 0.0;        // D_time = rho/(2 dt) |u^{n+1} - u^n|^2 >= 0
   double constraint_power = 0.0;        // P_valve: power given by the fluid to an embedded surface
@@ -40,7 +45,11 @@ struct EnergyBudget {
     for (const auto& b : boundaries) sum += b.power_in();
     return sum;
   }
-  double stabilisation_dissipation() const { return pressure_stabilisation + supg_work; }
+  // The whole S(p, p): uncut triangles and both sides of the cut ones.
+  double pressure_stabilisation_total() const {
+    return pressure_stabilisation + pressure_stabilisation_cut_minus + pressure_stabilisation_cut_plus;
+  }
+  double stabilisation_dissipation() const { return pressure_stabilisation_total() + supg_work; }
   // D_time + D_stab + D_backflow: what the discretisation dissipates beyond P_visc.
   double numerical_dissipation() const {
     return time_dissipation + stabilisation_dissipation() + backflow_dissipation();
@@ -55,6 +64,18 @@ struct EnergyBudget {
       if (b.tag == tag) return &b;
     return nullptr;
   }
+};
+
+// What an enriched pressure adds to the fluid's own budget (FluidSolver::accept): its
+// whole-triangle S_K(p, p) of the nodal pressure on the cut triangles is replaced by the per-side
+// sums, the SUPG work gains the jump's pressure gradient, and the Dirichlet reactions their
+// enriched part (per boundary index, in the order of the fluid's boundaries).
+struct EnergyCorrection {
+  double stabilisation_replaced = 0.0;
+  double stabilisation_cut_minus = 0.0;
+  double stabilisation_cut_plus = 0.0;
+  double supg_work = 0.0;
+  std::vector<std::pair<int, double>> reaction_power;
 };
 
 }  // namespace engine

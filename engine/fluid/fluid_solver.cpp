@@ -296,10 +296,18 @@ void FluidSolver::check_finite_and_bounded(const Eigen::VectorXd& solution, doub
                          " exceeds the blow-up limit fluid.blowup_velocity = " + to_text(params_.blowup_velocity));
 }
 
-const EnergyBudget& FluidSolver::accept(const Eigen::VectorXd& solution, double t_new, double constraint_power) {
+const EnergyBudget& FluidSolver::accept(const Eigen::VectorXd& solution, double t_new, double constraint_power,
+                                        const EnergyCorrection* correction) {
   check_finite_and_bounded(solution, t_new);
   const auto start = Clock::now();
   energy_ = evaluate_energy(solution, state_, assembled_inv_dt_, constraint_power);
+  if (correction) {
+    energy_.pressure_stabilisation -= correction->stabilisation_replaced;
+    energy_.pressure_stabilisation_cut_minus = correction->stabilisation_cut_minus;
+    energy_.pressure_stabilisation_cut_plus = correction->stabilisation_cut_plus;
+    energy_.supg_work += correction->supg_work;
+    for (const auto& [boundary, power] : correction->reaction_power) energy_.boundaries[boundary].reaction_power += power;
+  }
   times_.diagnostics += seconds_since(start);
   state_ = solution;
   time_ = t_new;

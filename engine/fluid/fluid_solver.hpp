@@ -80,8 +80,17 @@ class FluidSolver {
   const SparseMatrix& matrix() const { return matrix_; }
   const std::vector<char>& is_dirichlet() const { return is_dirichlet_; }
   // Makes `solution` the state at t_new: checks it for NaN/Inf/blow-up (throws Divergence) and
-  // evaluates the energy budget; constraint_power is the power given to embedded surfaces.
-  const EnergyBudget& accept(const Eigen::VectorXd& solution, double t_new, double constraint_power = 0.0);
+  // evaluates the energy budget; constraint_power is the power given to embedded surfaces,
+  // correction the terms of an enriched pressure (engine/immersed/pressure_enrichment.hpp).
+  const EnergyBudget& accept(const Eigen::VectorXd& solution, double t_new, double constraint_power = 0.0,
+                             const EnergyCorrection* correction = nullptr);
+  // The kernel parameters of the current assembly (1/dt of the step, 0 when steady).
+  KernelParams assembled_kernel_params() const { return kernel_params(assembled_inv_dt_); }
+  // Index (into the boundaries given to the constructor) of the condition fixing a Dirichlet dof,
+  // or -1 for a free dof.
+  int dirichlet_boundary(int dof) const {
+    return dirichlet_slot_[dof] < 0 ? -1 : dirichlet_[dirichlet_slot_[dof]].boundary;
+  }
 
   // --- Diagnostics of the current state ---
   const EnergyBudget& energy() const { return energy_; }

@@ -7,46 +7,74 @@
 
 namespace engine {
 
-void ConstrainedSolver::build(const FluidSolver& fluid, const SurfaceInterpolation& k) {
+void ConstrainedSolver::build(const FluidSolver& fluid, const SurfaceInterpolation& k,
+                              const PressureEnrichment* enrichment) {
   const SparseMatrix& a = fluid.matrix();
   const auto& dirichlet = fluid.is_dirichlet();
   const int n = static_cast<int>(a.rows());
+  const int ne = enrichment ? enrichment->size() : 0;
   const int m = 2 * k.size();
+  const int first_multiplier = n + ne;
+  fluid_size_ = n;
+  enriched_size_ = ne;
+  static const std::vector<PressureEnrichment::Entry> none;
+  const auto& b_block = enrichment ? enrichment->b() : none;
+  const auto& c_block = enrichment ? enrichment->c() : none;
+  const auto& d_block = enrichment ? enrichment->d() : none;
 
   // K's entries per fluid column: (row of the multiplier, weight), rows ascending.
   std::vector<std::vector<std::pair<int, double>>> k_columns(n);
   for (int i = 0; i < k.size(); ++i)
     for (int c = 0; c < 2; ++c)
       for (int v = 0; v < 3; ++v)
-        k_columns[dof::index(k.vertices[i][v], c)].push_back({n + SurfaceInterpolation::row(i, c), k.weights[i][v]});
+        k_columns[dof::index(k.vertices[i][v], c)].push_back(
+            {first_multiplier + SurfaceInterpolation::row(i, c), k.weights[i][v]});
 
-  std::size_t nonzeros = static_cast<std::size_t>(a.nonZeros());
+  std::size_t nonzeros = static_cast<std::size_t>(a.nonZeros()) + b_block.size() + c_block.size() + d_block.size();
   for (const auto& column : k_columns) nonzeros += column.size();
   for (int i = 0; i < k.size(); ++i)
     for (int c = 0; c < 2; ++c)
       for (int v = 0; v < 3; ++v) nonzeros += dirichlet[dof::index(k.vertices[i][v], c)] ? 0 : 1;
 
-  augmented_.resize(n + m, n + m);
+  augmented_.resize(n + ne + m, n + ne + m);
   augmented_.resizeNonZeros(static_cast<Eigen::Index>(nonzeros));
   int* outer = augmented_.outerIndexPtr();
   int* inner = augmented_.innerIndexPtr();
   double* values = augmented_.valuePtr();
   int position = 0;
+  std::size_t c_next = 0;
   for (int j = 0; j < n; ++j) {
     outer[j] = position;
     for (int p = a.outerIndexPtr()[j]; p < a.outerIndexPtr()[j + 1]; ++p) {
       inner[position] = a.innerIndexPtr()[p];
       values[position++] = a.valuePtr()[p];
     }
+    for (; c_next < c_block.size() && c_block[c_next].column == j; ++c_next) {
+      inner[position] = n + c_block[c_next].row;
+      values[position++] = c_block[c_next].value;
+    }
     for (const auto& [row, weight] : k_columns[j]) {
       inner[position] = row;
       values[position++] = weight;
     }
   }
+  // Enriched columns: B (fluid rows), then D.
+  std::size_t b_next = 0, d_next = 0;
+  for (int e = 0; e < ne; ++e) {
+    outer[n + e] = position;
+    for (; b_next < b_block.size() && b_block[b_next].column == e; ++b_next) {
+      inner[position] = b_block[b_next].row;
+      values[position++] = b_block[b_next].value;
+    }
+    for (; d_next < d_block.size() && d_block[d_next].column == e; ++d_next) {
+      inner[position] = n + d_block[d_next].row;
+      values[position++] = d_block[d_next].value;
+    }
+  }
   // Multiplier columns: K~^T, the point's free velocity dofs of that component, rows ascending.
   for (int i = 0; i < k.size(); ++i)
     for (int c = 0; c < 2; ++c) {
-      outer[n + SurfaceInterpolation::row(i, c)] = position;
+      outer[first_multiplier + SurfaceInterpolation::row(i, c)] = position;
       std::array<std::pair<int, double>, 3> entries;
       int count = 0;
       for (int v = 0; v < 3; ++v) {
@@ -60,17 +88,28 @@ void ConstrainedSolver::build(const FluidSolver& fluid, const SurfaceInterpolati
         values[position++] = entries[e].second;
       }
     }
-  outer[n + m] = position;
+  outer[n + ne + m] = position;
 }
 
-void ConstrainedSolver::prepare(const FluidSolver& fluid, const SurfaceInterpolation& k, bool refactorise) {
-  build(fluid, k);
+void ConstrainedSolver::prepare(const FluidSolver& fluid, const SurfaceInterpolation& k, bool refactorise,
+                                const PressureEnrichment* enrichment) {
+  build(fluid, k, enrichment);
   factorisation_is_current_ = false;
-  if (refactorise || !lu_.factorised() || lu_.size() != augmented_.rows()) {
+  static const std::vector<int> no_vertices;
+  const auto& border = enrichment ? enrichment->cut().enriched_vertices : no_vertices;
+  if (refactorise || !lu_.factorised() || lu_.size() != augmented_.rows() || border != factorised_enriched_vertices_) {
     lu_.factorise(augmented_);
     ++counts_.factorisations;
     factorisation_is_current_ = true;
+    factorised_enriched_vertices_ = border;
   }
+}
+
+Eigen::VectorXd ConstrainedSolver::rhs_of(const Eigen::VectorXd& fluid_rhs, const Eigen::VectorXd& surface_velocity) const {
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(augmented_.rows());
+  rhs.head(fluid_size_) = fluid_rhs;
+  rhs.tail(surface_velocity.size()) = surface_velocity;
+  return rhs;
 }
 
 Eigen::VectorXd ConstrainedSolver::solve_augmented(const Eigen::VectorXd& rhs) {
@@ -94,11 +133,14 @@ Eigen::VectorXd ConstrainedSolver::solve_augmented(const Eigen::VectorXd& rhs) {
 }
 
 ConstrainedSolution ConstrainedSolver::split(const FluidSolver& fluid, const SurfaceInterpolation& k,
-                                             const Eigen::VectorXd& x) const {
+                                             const Eigen::VectorXd& x, const PressureEnrichment* enrichment) const {
   const int n = static_cast<int>(fluid.matrix().rows());
+  const int ne = enrichment ? enrichment->size() : 0;
   ConstrainedSolution s;
   s.state = x.head(n);
+  s.enriched_pressure = x.segment(n, ne);
   s.multipliers = x.tail(2 * k.size());
+  if (enrichment) s.energy_correction = enrichment->energy_correction(fluid, s.state, s.enriched_pressure);
   // λ . (K~ U) with K~ = K restricted to free dofs: what U^T K~^T λ adds to the energy budget.
   const auto& dirichlet = fluid.is_dirichlet();
   for (int i = 0; i < k.size(); ++i)
@@ -114,17 +156,15 @@ ConstrainedSolution ConstrainedSolver::split(const FluidSolver& fluid, const Sur
 }
 
 ConstrainedSolution ConstrainedSolver::solve(const FluidSolver& fluid, const SurfaceInterpolation& k,
-                                             const Eigen::VectorXd& surface_velocity, bool refactorise) {
-  prepare(fluid, k, refactorise);
-  const int n = static_cast<int>(fluid.matrix().rows());
-  Eigen::VectorXd rhs(augmented_.rows());
-  rhs.head(n) = fluid.rhs();
-  rhs.tail(2 * k.size()) = surface_velocity;
-  return split(fluid, k, solve_augmented(rhs));
+                                             const Eigen::VectorXd& surface_velocity, bool refactorise,
+                                             const PressureEnrichment* enrichment) {
+  prepare(fluid, k, refactorise, enrichment);
+  return split(fluid, k, solve_augmented(rhs_of(fluid.rhs(), surface_velocity)), enrichment);
 }
 
 void ConstrainedSolver::request_refactorisation() {
   lu_.reset();
+  factorised_enriched_vertices_.clear();
   factorisation_is_current_ = false;
 }
 

@@ -2,6 +2,10 @@
 // The fluid step with the kinematic constraint of an embedded surface (SPEC §2):
 //   [ A   K~^T ] [ U ]   [ b   ]
 //   [ K   0    ] [ λ ] = [ U_Σ ]
+// and, with a pressure enrichment (pressure_enrichment.hpp), its unknowns e bordered beside λ:
+//   [ A  B  K~^T ] [ U ]   [ b   ]
+//   [ C  D  0    ] [ e ] = [ 0   ]
+//   [ K  0  0    ] [ λ ]   [ U_Σ ]
 // A, b: the fluid's assembled step (Dirichlet rows identity); K: interpolation at the surface
 // points; K~^T: K^T without the Dirichlet rows (their equations are replaced). The fluid receives
 // the force -λ_i at x_i, so λ_i is the load of the fluid on the surface (F = Λ, SPEC §2).
@@ -15,6 +19,7 @@
 
 #include "engine/fem/umfpack_lu.hpp"
 #include "engine/fluid/fluid_solver.hpp"
+#include "engine/immersed/pressure_enrichment.hpp"
 #include "engine/immersed/surface_interpolation.hpp"
 
 namespace engine {
@@ -24,6 +29,8 @@ struct ConstrainedSolution {
   Eigen::VectorXd multipliers;  // (λ_x, λ_y) per surface point [dyn/cm]
   double constraint_power = 0;  // λ . (K~ U): the power the fluid gives the surface, as the
                                 // momentum equation tested with u contains it
+  Eigen::VectorXd enriched_pressure;  // e, one per enriched vertex (empty without enrichment)
+  EnergyCorrection energy_correction; // what e adds to the fluid's budget (pass to accept)
 };
 
 struct ConstrainedSolverCounts {
@@ -39,14 +46,20 @@ class ConstrainedSolver {
   explicit ConstrainedSolver(const LinearSolverParams& params = {}) : params_(params) {}
 
   // Solves the augmented system for the fluid's current assembly.
+  // enrichment: the pressure enrichment of this geometry and assembly, or nullptr (none).
   ConstrainedSolution solve(const FluidSolver& fluid, const SurfaceInterpolation& k,
-                            const Eigen::VectorXd& surface_velocity, bool refactorise);
+                            const Eigen::VectorXd& surface_velocity, bool refactorise,
+                            const PressureEnrichment* enrichment = nullptr);
 
   // The same in pieces, for several right-hand sides on one geometry: build the augmented matrix
-  // (and factorise it if asked or needed), solve for [b; U_Σ] stacked, split the solution.
-  void prepare(const FluidSolver& fluid, const SurfaceInterpolation& k, bool refactorise);
+  // (and factorise it if asked or needed; always when the enriched unknowns changed), solve for
+  // [b; 0; U_Σ] stacked (rhs_of), split the solution.
+  void prepare(const FluidSolver& fluid, const SurfaceInterpolation& k, bool refactorise,
+               const PressureEnrichment* enrichment = nullptr);
+  Eigen::VectorXd rhs_of(const Eigen::VectorXd& fluid_rhs, const Eigen::VectorXd& surface_velocity) const;
   Eigen::VectorXd solve_augmented(const Eigen::VectorXd& rhs);
-  ConstrainedSolution split(const FluidSolver& fluid, const SurfaceInterpolation& k, const Eigen::VectorXd& x) const;
+  ConstrainedSolution split(const FluidSolver& fluid, const SurfaceInterpolation& k, const Eigen::VectorXd& x,
+                            const PressureEnrichment* enrichment = nullptr) const;
 
   const ConstrainedSolverCounts& counts() const;
   // Drops the factors and the symbolic analysis: the next prepare() factorises afresh (see
@@ -54,9 +67,11 @@ class ConstrainedSolver {
   void request_refactorisation();
 
  private:
-  void build(const FluidSolver& fluid, const SurfaceInterpolation& k);
+  void build(const FluidSolver& fluid, const SurfaceInterpolation& k, const PressureEnrichment* enrichment);
   LinearSolverParams params_;
   SparseMatrix augmented_;
+  int fluid_size_ = 0, enriched_size_ = 0;
+  std::vector<int> factorised_enriched_vertices_;  // the border of the last factorisation
   UmfpackLu lu_;
   bool factorisation_is_current_ = false;
   mutable ConstrainedSolverCounts counts_;

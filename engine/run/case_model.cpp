@@ -67,11 +67,13 @@ StepRecord CaseModel::record(long n, double t) {
   r.P_visc = e.viscous_dissipation;
   r.P_valve = e.constraint_power;
   r.D_time = e.time_dissipation;
-  r.D_pstab = e.pressure_stabilisation;
+  r.D_pstab = e.pressure_stabilisation_total();
+  r.D_pstab_cut_minus = e.pressure_stabilisation_cut_minus;
+  r.D_pstab_cut_plus = e.pressure_stabilisation_cut_plus;
   r.D_supg = e.supg_work;
   r.D_backflow = e.backflow_dissipation();
   r.P_num = e.residual();
-  r.leakage = r.p_in * r.Q_in != 0.0 ? e.pressure_stabilisation / (r.p_in * r.Q_in) : 0.0;
+  r.leakage = r.p_in * r.Q_in != 0.0 ? e.pressure_stabilisation_total() / (r.p_in * r.Q_in) : 0.0;
   if (leaflet_) {
     const StructureState& s = leaflet_->state();
     const double dt = input_.time.mode == TimeMode::steady ? 0.0 : input_.time.grid.dt;

@@ -27,6 +27,10 @@ SurfaceInterpolation FsiSolver::place_surface(const StructureState& kinematics) 
   return k;
 }
 
+PressureEnrichment FsiSolver::enrich(const StructureState& kinematics) const {
+  return PressureEnrichment(fluid_, structure_.surface(kinematics), params_.closed_surface, params_.enrichment);
+}
+
 Eigen::VectorXd FsiSolver::surface_velocity(const StructureState& kinematics, const SurfaceInterpolation& k) const {
   Eigen::VectorXd u(2 * k.size());
   for (int i = 0; i < k.size(); ++i) u.segment<2>(2 * i) = structure_.surface_velocity(kinematics, k.points[i]);
@@ -45,7 +49,9 @@ FsiSolver::Evaluation FsiSolver::evaluate(const Eigen::VectorXd& omega, double t
   Evaluation e;
   const StructureState kinematics = structure_.kinematic_state(omega, t_new, dt);
   e.interpolation = place_surface(kinematics);
-  e.fluid = constrained_.solve(fluid_, e.interpolation, surface_velocity(kinematics, e.interpolation), refactorise);
+  e.enrichment = enrich(kinematics);
+  e.fluid = constrained_.solve(fluid_, e.interpolation, surface_velocity(kinematics, e.interpolation), refactorise,
+                               &e.enrichment);
   e.load = load_of(e.interpolation, e.fluid.multipliers);
   e.trial = structure_.trial(e.load, t_new, dt);
   return e;
@@ -53,7 +59,8 @@ FsiSolver::Evaluation FsiSolver::evaluate(const Eigen::VectorXd& omega, double t
 
 void FsiSolver::accept(const Evaluation& e, double t_new) {
   report_.multiplier_conditioning = check_multiplier_conditioning(e.interpolation, fluid_.is_dirichlet());
-  fluid_.accept(e.fluid.state, t_new, e.fluid.constraint_power);
+  fluid_.accept(e.fluid.state, t_new, e.fluid.constraint_power, &e.fluid.energy_correction);
+  report_.enriched_unknowns = e.enrichment.size();
   previous_velocities_ = structure_.state().velocities;
   structure_.commit(e.trial);
   interpolation_ = e.interpolation;
@@ -92,17 +99,14 @@ void FsiSolver::step_geometry_explicit(double t_new, double dt, bool refactorise
   const StructureState kinematics = structure_.kinematic_state(predicted, t_new, dt);
   Evaluation e;
   e.interpolation = place_surface(kinematics);
-  constrained_.prepare(fluid_, e.interpolation, refactorise);
-  const int n = static_cast<int>(fluid_.matrix().rows());
+  e.enrichment = enrich(kinematics);
+  constrained_.prepare(fluid_, e.interpolation, refactorise, &e.enrichment);
   const int m = 2 * e.interpolation.size();
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + m);
-  rhs.head(n) = fluid_.rhs();
-  const Eigen::VectorXd x0 = constrained_.solve_augmented(rhs);
-  rhs.head(n).setZero();
+  const Eigen::VectorXd x0 = constrained_.solve_augmented(constrained_.rhs_of(fluid_.rhs(), Eigen::VectorXd::Zero(m)));
   StructureState unit = kinematics;
   unit.velocities = Eigen::VectorXd::Ones(1);
-  rhs.tail(m) = surface_velocity(unit, e.interpolation);
-  const Eigen::VectorXd x1 = constrained_.solve_augmented(rhs);
+  const Eigen::VectorXd x1 = constrained_.solve_augmented(
+      constrained_.rhs_of(Eigen::VectorXd::Zero(fluid_.rhs().size()), surface_velocity(unit, e.interpolation)));
   const StructureLoad m0 = load_of(e.interpolation, x0.tail(m));
   const StructureLoad m1 = load_of(e.interpolation, x1.tail(m));
   // The structure answers each load; with M(ω) = M0 + ω M1 the exact fixed point of the scalar
@@ -124,7 +128,7 @@ void FsiSolver::step_geometry_explicit(double t_new, double dt, bool refactorise
   report_.coupling_iterations = 1;
   report_.residual_history = {std::abs(trial.velocities[0] - omega)};
   omega = trial.velocities[0];  // the structure's answer (0 when clamped at a stop)
-  e.fluid = constrained_.split(fluid_, e.interpolation, x0 + omega * x1);
+  e.fluid = constrained_.split(fluid_, e.interpolation, x0 + omega * x1, &e.enrichment);
   e.trial = trial;
   e.load = load_of(e.interpolation, e.fluid.multipliers);
   accept(e, t_new);

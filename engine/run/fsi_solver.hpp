@@ -31,11 +31,15 @@ struct FsiParams {
   // slower, the surface moves ~0.1 cell per step and a 10-step-old factorisation needs 13.5 GMRES
   // iterations per solve instead of 2 (docs/performance.md).
   bool refactorise_every_step = true;
+  // The pressure across the surface: Heaviside enrichment of the cut triangles (default) or the
+  // paper's continuous P1 pressure (PressureJump::none); rebuilt at every placement of the surface.
+  EnrichmentParams enrichment;
 };
 
 // What one step did, for the time series.
 struct FsiStepReport {
   int coupling_iterations = 0;
+  int enriched_unknowns = 0;  // pressure enrichment of the accepted geometry
   std::vector<double> residual_history;
   StructureLoad load;         // on the structure, from the multipliers
   double surface_power = 0;   // λ . K~U: the fluid's constraint power (P_valve in its budget)
@@ -81,11 +85,13 @@ class FsiSolver {
  private:
   struct Evaluation {  // the fluid and structure answer to one iterate
     SurfaceInterpolation interpolation;
+    PressureEnrichment enrichment;
     ConstrainedSolution fluid;
     StructureState trial;
     StructureLoad load;
   };
   SurfaceInterpolation place_surface(const StructureState& kinematics);
+  PressureEnrichment enrich(const StructureState& kinematics) const;
   Eigen::VectorXd surface_velocity(const StructureState& kinematics, const SurfaceInterpolation& k) const;
   StructureLoad load_of(const SurfaceInterpolation& k, const Eigen::VectorXd& multipliers) const;
   Evaluation evaluate(const Eigen::VectorXd& omega, double t_new, double dt, bool refactorise);

@@ -19,10 +19,12 @@ SteadyValveSolution solve_steady_valve(FluidSolver& fluid, const Structure& stru
   s.interpolation = interpolate_at(place_points(surface, sampling), mesh, locator);
   s.multiplier_conditioning = check_multiplier_conditioning(s.interpolation, fluid.is_dirichlet());
   fluid.assemble_steady();
+  const PressureEnrichment enrichment(fluid, surface, params.closed_surface, params.enrichment);
   ConstrainedSolver constrained;
   const Eigen::VectorXd at_rest = Eigen::VectorXd::Zero(2 * s.interpolation.size());
-  const ConstrainedSolution solution = constrained.solve(fluid, s.interpolation, at_rest, true);
-  fluid.accept(solution.state, fluid.time(), solution.constraint_power);
+  const ConstrainedSolution solution = constrained.solve(fluid, s.interpolation, at_rest, true, &enrichment);
+  fluid.accept(solution.state, fluid.time(), solution.constraint_power, &solution.energy_correction);
+  s.enriched_unknowns = enrichment.size();
   s.multipliers = solution.multipliers;
   s.load = surface_load(s.interpolation, s.multipliers, params.moment_centre);
   return s;

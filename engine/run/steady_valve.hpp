@@ -17,6 +17,7 @@ struct SteadyValveSolution {
   Eigen::VectorXd multipliers;         // λ (2 per point) [dyn/cm]
   SurfaceLoad load;                    // about params.moment_centre
   double multiplier_conditioning = 0;  // cond(K_f K_f^T)
+  int enriched_unknowns = 0;           // pressure enrichment (FsiParams::enrichment)
 };
 
 // Throws InvalidInput when the fluid has convection on (the steady solve is Stokes only) or the
