@@ -81,6 +81,16 @@ struct CouplingConfig {
   bool operator==(const CouplingConfig&) const = default;
 };
 
+// The pressure across the embedded leaflet (docs/numerics.md "Pressure enrichment").
+enum class PressureJumpKind { none, heaviside };
+enum class TipRuleKind { extended, tip_element, crack };
+
+struct SurfaceConfig {
+  PressureJumpKind pressure_jump{};  // heaviside: enriched pressure; none: the paper's continuous P1
+  TipRuleKind tip_rule{};            // the enrichment at the free tip
+  bool operator==(const SurfaceConfig&) const = default;
+};
+
 enum class TimeMode { transient, steady };
 
 struct TimeConfig {
@@ -119,6 +129,7 @@ struct CaseConfig {
   InletConfig inlet;
   ValveConfig valve;
   CouplingConfig coupling;
+  SurfaceConfig surface;
   TimeConfig time;
   SectionsConfig sections;
   OutputConfig output;

@@ -212,6 +212,15 @@ std::vector<Parameter> build_schema() {
              {"coupling.absolute_tolerance", 1e-8, "(0, inf)", "rad/s", "absolute fixed-point tolerance on ω"}),
       integer(&C::coupling, &CouplingConfig::max_iterations,
               {"coupling.max_iterations", 50, "[1, 10000]", "1", "coupling iterations per step before the case fails"}),
+      // surface
+      choice(&C::surface, &SurfaceConfig::pressure_jump,
+             {{"heaviside", PressureJumpKind::heaviside}, {"none", PressureJumpKind::none}},
+             {"surface.pressure_jump", "heaviside", "", "",
+              "the pressure across the leaflet: heaviside (enriched on the cut triangles, it can jump) or none (the paper's continuous P1 pressure)"}),
+      choice(&C::surface, &SurfaceConfig::tip_rule,
+             {{"extended", TipRuleKind::extended}, {"tip_element", TipRuleKind::tip_element}, {"crack", TipRuleKind::crack}},
+             {"surface.tip_rule", "extended", "", "",
+              "heaviside at the free tip: the tip triangle cut by the leaflet's line (extended), not enriched (tip_element), or its nodes not enriched (crack)"}),
       // time
       choice(&C::time, &TimeConfig::mode, {{"transient", TimeMode::transient}, {"steady", TimeMode::steady}},
              {"time.mode", "transient", "", "", "time stepping, or one steady Stokes solve",

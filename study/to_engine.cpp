@@ -86,6 +86,11 @@ engine::FsiParams coupling_of(const CaseConfig& c) {
                                                                        : engine::CouplingParams::Acceleration::constant;
   p.coupling.constant_relaxation = k.relaxation;
   p.coupling.aitken.initial_relaxation = k.relaxation;
+  p.enrichment.jump = c.surface.pressure_jump == PressureJumpKind::heaviside ? engine::PressureJump::heaviside
+                                                                             : engine::PressureJump::none;
+  p.enrichment.tip_rule = c.surface.tip_rule == TipRuleKind::extended      ? engine::TipRule::extended
+                          : c.surface.tip_rule == TipRuleKind::tip_element ? engine::TipRule::tip_element
+                                                                           : engine::TipRule::crack;
   return p;
 }
 

@@ -59,7 +59,8 @@ std::vector<SubTriangle> split_triangle(const std::array<Point, 3>& x, const std
   std::vector<SubTriangle> pieces;
   for (int side : {0, 1}) {
     const double sign = side == 1 ? 1.0 : -1.0;
-    // The triangle clipped to the half-plane sign * d >= 0 (convex, counter-clockwise).
+    // The triangle clipped to the half-plane sign * d >= 0 (convex, counter-clockwise); vertices
+    // with d = 0 belong to both.
     std::array<Point, 4> polygon;
     int count = 0;
     for (int a = 0; a < 3; ++a) {
@@ -135,7 +136,7 @@ CutMesh cut_mesh(const Mesh& mesh, const std::vector<Point>& surface, bool close
     CutElement e;
     e.triangle = t;
     e.level = d;
-    for (int a = 0; a < 3; ++a) e.vertex_side[a] = d[a] >= 0.0 ? 1 : 0;
+    for (int a = 0; a < 3; ++a) e.vertex_side[a] = d[a] > 0.0 ? 1 : 0;
     e.pieces = split_triangle(x, d);
     cut.elements.push_back(std::move(e));
   }

@@ -4,11 +4,14 @@
 // each triangle from its vertex values: the signed distance to the leaflet's line (an open
 // surface: one straight segment, hinge -> tip) or to a closed polygon (negative inside). A
 // triangle is cut when the zero set of d crosses or touches it on the surface; it is then split
-// along the zero set into sub-triangles on the side d < 0 (side 0) and d >= 0 (side 1).
+// along the zero set into sub-triangles on the side d < 0 (side 0) and d > 0 (side 1).
 //
-// Side of a vertex: H_a = 1 if d_a >= 0 else 0 (a vertex on the surface belongs to side 1).
-// Vertex distances below 1e-9 of the surface's size are set to 0, so a surface lying along mesh
-// edges (the 90° leaflet on a structured mesh) gives clean cuts through the vertices.
+// Side of a vertex: H_a = 1 if d_a > 0 else 0. A vertex on the surface (d_a = 0) belongs to side
+// 0: for the leaflet (normal (sin θ, cos θ), pointing downstream) that is the side its vertices
+// fall on as soon as the leaflet leaves the 90° stop, so the discrete solution does not jump there
+// (with side 1 the moment jumped at the release and the coupling stalled). Vertex distances below
+// 1e-9 of the surface's size are set to 0, so a surface lying along mesh edges (the 90° leaflet on
+// a structured mesh) gives clean cuts through the vertices.
 #include <array>
 #include <vector>
 
@@ -28,7 +31,7 @@ enum class TipRule { tip_element, crack, extended };
 
 struct SubTriangle {
   std::array<Point, 3> x;  // counter-clockwise
-  int side = 0;            // 0: d < 0, 1: d >= 0
+  int side = 0;            // 0: d <= 0, 1: d >= 0
   double area = 0.0;
   Point centroid = Point::Zero();
 };

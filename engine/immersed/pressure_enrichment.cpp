@@ -186,7 +186,7 @@ std::optional<double> PressureEnrichment::pressure_at(const Mesh& mesh, const Po
   const CutElement& e = cut_.elements[element_of_triangle_[found->triangle]];
   double level = 0.0;
   for (int a = 0; a < 3; ++a) level += found->barycentric[a] * e.level[a];
-  const int side = level >= 0.0 ? 1 : 0;
+  const int side = level > 0.0 ? 1 : 0;
   for (int a = 0; a < 3; ++a) {
     const int ea = cut_.enriched_index[tri[a]];
     if (ea >= 0) p += found->barycentric[a] * (side - e.vertex_side[a]) * enriched[ea];

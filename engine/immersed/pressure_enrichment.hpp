@@ -80,7 +80,7 @@ class PressureEnrichment {
   EnergyCorrection energy_correction(const FluidSolver& fluid, const Eigen::VectorXd& u_new,
                                      const Eigen::VectorXd& enriched) const;
 
-  // The enriched pressure at x (on the side where the level set of its triangle says it is, side 1
+  // The enriched pressure at x (on the side where the level set of its triangle says it is, side 0
   // on the surface): P1 nodal part plus the jump. nullopt outside the mesh.
   std::optional<double> pressure_at(const Mesh& mesh, const PointLocator& locator, const Eigen::VectorXd& state,
                                     const Eigen::VectorXd& enriched, const Point& x) const;

@@ -1,9 +1,13 @@
 // Dynamics of the paper's Test 1 (SPEC §1, §5) on a coarse mesh (h = 1/16), θ_block = 45°:
 // positive inlet pressure opens the valve (θ decreases) up to its stop, where it stays while the
-// moment pushes into it; negative pressure closes it back to 90°. The coupled energy budget
-// (with the constraint power P_valve) closes every step.
+// moment pushes into it; negative pressure closes it back to 90°, where it stays while the moment
+// pushes into that stop. The coupled energy budget (with P_valve and the enriched pressure's
+// terms) closes every step. With the pressure enrichment (the default) the closed leaflet feels
+// the inlet pressure turning positive (p_in > 0 from t = 0.75) and is released at t = 0.786; the
+// paper's continuous pressure kept it closed past t = 0.8.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "support/paper_fsi.hpp"
@@ -15,7 +19,8 @@ TEST(FsiDynamics, PulseOpensTheValveToItsStopAndClosesIt) {
   const auto s = test_support::run_paper_fsi(o);
   double sum = 0, worst = 0;
   int max_iterations = 0;
-  bool reached_stop = false, stayed = true;
+  bool reached_stop = false, stayed = true, stayed_closed = true;
+  double closed_at = -1, released_at = -1;
   for (std::size_t i = 0; i < s.size(); ++i) {
     sum += s[i].iterations;
     max_iterations = std::max(max_iterations, s[i].iterations);
@@ -28,17 +33,29 @@ TEST(FsiDynamics, PulseOpensTheValveToItsStopAndClosesIt) {
     // At the stop, the leaflet stays while the moment pushes into it (M > 0).
     if (reached_stop && s[i].moment > 0 && i > 0 && std::abs(s[i - 1].theta_deg - 45.0) < 1e-9)
       stayed = stayed && std::abs(s[i].theta_deg - 45.0) < 1e-9;
+    if (s[i].t > 0.5 && closed_at < 0 && s[i].theta_deg == 90.0) closed_at = s[i].t;
+    // At the closing stop, the leaflet stays while the moment pushes into it (M < 0).
+    if (closed_at > 0 && i > 0 && s[i - 1].theta_deg == 90.0) {
+      if (s[i].moment < 0) stayed_closed = stayed_closed && s[i].theta_deg == 90.0;
+      else if (released_at < 0 && s[i].theta_deg < 90.0) released_at = s[i].t;
+    }
   }
-  std::printf("mean coupling iterations %.2f, max %d, worst |P_num|/P_visc %.2e, final θ %.3f\n", sum / s.size(),
-              max_iterations, worst, s.back().theta_deg);
+  std::printf("mean coupling iterations %.2f, max %d, worst |P_num|/P_visc %.2e, closed at t = %.3f, released at "
+              "t = %.3f, final θ %.3f\n", sum / s.size(), max_iterations, worst, closed_at, released_at, s.back().theta_deg);
   EXPECT_TRUE(reached_stop);
   EXPECT_TRUE(stayed);
   // Tip ordinate at the 45° stop: 1 - 0.8 sin 45° = 0.4343 (the paper's Fig. 5 plateau).
   const auto at_stop = std::find_if(s.begin(), s.end(), [](const FsiSample& x) { return x.t >= 0.3; });
   EXPECT_NEAR(at_stop->tip_y, 1 - 0.8 * std::sin(M_PI / 4), 1e-9);
-  // Closing: the -p0 plateau brings it back to the 90° stop (tip 0.2) by the end of the cycle.
-  EXPECT_NEAR(s.back().theta_deg, 90.0, 1e-9);
-  EXPECT_NEAR(s.back().tip_y, 0.2, 1e-9);
+  // Closing: the -p0 plateau brings it back to the 90° stop (tip 0.2) before the end of the cycle,
+  // and it is not released before the inlet pressure turns positive (t = 0.75).
+  ASSERT_GT(closed_at, 0.5);
+  EXPECT_LT(closed_at, 0.8);
+  const auto closed = std::find_if(s.begin(), s.end(), [&](const FsiSample& x) { return x.t >= closed_at; });
+  EXPECT_NEAR(closed->tip_y, 0.2, 1e-9);
+  EXPECT_TRUE(stayed_closed);
+  EXPECT_TRUE(released_at < 0 || released_at > 0.75) << released_at;
+  EXPECT_GT(s.back().theta_deg, 89.0);
   EXPECT_LE(sum / s.size(), 4.0);  // issue target: mean <= 4 with Aitken
   EXPECT_LT(worst, 1e-8);          // energy identity including P_valve
 }

@@ -108,8 +108,8 @@ TEST(CutGeometry, SubTrianglesPartitionAndIntegrateLinearFunctionsExactly) {
 }
 
 TEST(CutGeometry, ASurfaceAlongMeshEdgesAndTheTipRules) {
-  // The closed leaflet's situation: the segment x = 0.5, y in [0.2, 1] lies on mesh edges; its
-  // vertices have level 0 (side 1) and get the other side's pressure through the enrichment.
+  // The closed leaflet's situation: the segment x = 0.5, y in [0.25, 1] lies on mesh edges; its
+  // vertices have level 0 (side 0) and get the other side's pressure through the enrichment.
   const Mesh mesh = unit_square(0.1);
   const std::vector<Point> segment{Point(0.5, 1.0), Point(0.5, 0.25)};  // tip mid-edge
   const CutMesh tip = cut_mesh(mesh, segment, false, TipRule::tip_element);
@@ -154,8 +154,8 @@ TEST(ManufacturedJump, LinearPressuresOnEachSideAreReproducedAndTheirFormsAreExa
 
   const auto p_minus = [](const Point& x) { return 1.0 + 2.0 * x.x() - 3.0 * x.y(); };
   const auto p_plus = [](const Point& x) { return 4.0 - x.x() + 0.5 * x.y(); };
-  // A vertex on the line (|level| <= 1e-9 of the surface's size: (0.5, 0.5625) here) is on side 1.
-  const auto exact = [&](const Point& x) { return line.level(x) >= -1e-9 ? p_plus(x) : p_minus(x); };
+  // A vertex on the line (|level| <= 1e-9 of the surface's size: (0.5, 0.5625) here) is on side 0.
+  const auto exact = [&](const Point& x) { return line.level(x) > 1e-9 ? p_plus(x) : p_minus(x); };
   // The enriched interpolant: nodal value on the node's side, e = the jump continued to the node.
   Eigen::VectorXd state = Eigen::VectorXd::Zero(3 * mesh.num_vertices());
   Eigen::VectorXd jump(enrichment.size());
@@ -242,7 +242,7 @@ TEST(ManufacturedJump, AConstantJumpIsNotStabilisedAcrossTheSurface) {
   const PressureEnrichment enrichment(solver, {line.a, line.b}, false, {});
   Eigen::VectorXd state = Eigen::VectorXd::Zero(3 * mesh.num_vertices());
   for (int v = 0; v < mesh.num_vertices(); ++v)
-    state[dof::index(v, dof::p)] = line.level(mesh.vertices[v]) >= -1e-9 ? 0.0 : 500.0;
+    state[dof::index(v, dof::p)] = line.level(mesh.vertices[v]) > 1e-9 ? 0.0 : 500.0;
   const Eigen::VectorXd jump = Eigen::VectorXd::Constant(enrichment.size(), -500.0);
   const EnergyCorrection correction = enrichment.energy_correction(solver, state, jump);
   const double with_jump = solver.accept(state, 0.0, 0.0, &correction).pressure_stabilisation_total();

@@ -141,7 +141,7 @@ TEST_F(StudyContract, EveryCaseFileReadsBackAsDocumented) {
     // The columns of docs/results.md "series.csv", in order.
     const std::vector<std::string> columns{"step", "t", "p_in", "theta", "omega", "tip_y", "contact", "Q_in", "Q_out",
                                            "Q_valve", "E_k", "E_s", "dEk_dt", "dEs_dt", "P_in", "P_out", "P_visc",
-                                           "P_valve", "D_time", "D_pstab", "D_supg", "D_backflow", "D_struct",
+                                           "P_valve", "D_time", "D_pstab", "D_pstab_cut_minus", "D_pstab_cut_plus", "D_supg", "D_backflow", "D_struct",
                                            "P_clamp", "P_num", "leakage", "moment", "F_x", "F_y",
                                            "coupling_iterations", "multiplier_condition"};
     EXPECT_EQ(series.names, columns);
