@@ -29,6 +29,9 @@ using namespace study;
 
 namespace {
 
+// The guard checks el_true (the primary truth): with the enriched pressure the nearly closed 88°
+// valve passes less flow than the 84° one in this short pulse, so the whole domain's viscous
+// dissipation is not ordered (2.93 vs 2.61 erg/cm over the last cycle) while el_true is (47.3 < 69.7).
 json short_pulse_protocol() {
   return json::parse(R"({
     "name": "contract",
@@ -45,7 +48,7 @@ json short_pulse_protocol() {
       {"name": "steady45", "time": {"mode": "steady"}, "fluid": {"convection": false},
        "inlet": {"kind": "constant", "pressure": 500}, "valve": {"mode": "fixed", "fixed_deg": 45}}
     ],
-    "checks": [{"quantity": "dissipation_cycle", "expected": "increasing", "cases": ["mild", "severe"]}]
+    "checks": [{"quantity": "el_true", "expected": "increasing", "cases": ["mild", "severe"]}]
   })");
 }
 
@@ -141,7 +144,7 @@ TEST_F(StudyContract, EveryCaseFileReadsBackAsDocumented) {
     // The columns of docs/results.md "series.csv", in order.
     const std::vector<std::string> columns{"step", "t", "p_in", "theta", "omega", "tip_y", "contact", "Q_in", "Q_out",
                                            "Q_valve", "E_k", "E_s", "dEk_dt", "dEs_dt", "P_in", "P_out", "P_visc",
-                                           "P_valve", "D_time", "D_pstab", "D_supg", "D_backflow", "D_struct",
+                                           "P_valve", "D_time", "D_pstab", "D_pstab_cut_minus", "D_pstab_cut_plus", "D_supg", "D_backflow", "D_struct",
                                            "P_clamp", "P_num", "leakage", "moment", "F_x", "F_y",
                                            "coupling_iterations", "multiplier_condition"};
     EXPECT_EQ(series.names, columns);
