@@ -4,7 +4,7 @@ project(aortic_valve_study VERSION 0.1.0 LANGUAGES CXX)
 # Clinical-index validation harness for aortic valve stenosis.
 # One folder = one component = one target; dependencies run one way:
 #   contract <- nothing (the results contract: records, columns, CSV, atomic files, status)
-#   engine <- contract, Eigen, SuiteSparse      indices <- nothing
+#   engine <- contract, Eigen, SuiteSparse, Gmsh     indices <- nothing
 #   reports <- contract, indices, OpenCV, json  study <- engine, indices, reports, json
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -27,6 +27,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SuiteSparseUMFPACK REQUIRED)
+find_package(Gmsh REQUIRED)  # engine/bodyfitted/: the slit mesh of the body-fitted reference
 
 add_subdirectory(contract)
 add_subdirectory(engine)

@@ -4,4 +4,4 @@
 file(GLOB_RECURSE ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(avs_engine ${ENGINE_SOURCES})
 target_include_directories(avs_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(avs_engine PUBLIC Eigen3::Eigen avs_contract PRIVATE SuiteSparse::UMFPACK)
+target_link_libraries(avs_engine PUBLIC Eigen3::Eigen avs_contract PRIVATE SuiteSparse::UMFPACK Gmsh::Gmsh)

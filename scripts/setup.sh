@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make pkg-config
-          libeigen3-dev libsuitesparse-dev libopenblas0-pthread
+          libeigen3-dev libsuitesparse-dev libopenblas0-pthread gmsh libgmsh-dev
           nlohmann-json3-dev libcli11-dev libgtest-dev
           libopencv-dev libopencv-contrib-dev fonts-dejavu-core chromium)
 missing=()
