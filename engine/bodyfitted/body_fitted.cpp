@@ -17,7 +17,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-TaylorHoodProblem channel_problem(const SlitMesh &mesh, const BodyFittedCase &c, double p_in) {
+TaylorHoodProblem channel_problem(const SlitMesh& mesh, const BodyFittedCase& c, double p_in) {
   TaylorHoodProblem pb;
   pb.rho = c.rho;
   pb.eta = c.eta;
@@ -38,7 +38,7 @@ TaylorHoodProblem channel_problem(const SlitMesh &mesh, const BodyFittedCase &c,
   axis.fix_y = true;
   pb.conditions = {inlet, outlet, wall, axis};
   if (c.mesh.leaflet)
-    for (const char *face : {"leaflet_up", "leaflet_down"}) {
+    for (const char* face : {"leaflet_up", "leaflet_down"}) {
       TagCondition leaf;
       leaf.tag = mesh.tag(face);
       leaf.fix_x = leaf.fix_y = true;
@@ -47,20 +47,24 @@ TaylorHoodProblem channel_problem(const SlitMesh &mesh, const BodyFittedCase &c,
   return pb;
 }
 
-void set_inlet_pressure(TaylorHood &th, double p_in) {
-  for (auto &bc : th.problem().conditions)
+void set_inlet_pressure(TaylorHood& th, double p_in) {
+  for (auto& bc : th.problem().conditions)
     if (bc.tag == th.mesh().tag("inlet")) bc.pressure = p_in;
 }
 
-BodyFittedLoads loads_of(const TaylorHood &th, const Eigen::VectorXd &u, const Eigen::VectorXd &old,
-                         const std::vector<int> &leaflet_nodes, const BodyFittedCase &c, double t) {
-  const SlitMesh &m = th.mesh();
+BodyFittedLoads loads_of(const TaylorHood& th, const Eigen::VectorXd& u, const Eigen::VectorXd& old,
+                         const std::vector<int>& leaflet_nodes, const BodyFittedCase& c, double t) {
+  const SlitMesh& m = th.mesh();
   BodyFittedLoads l;
   l.t = t;
   l.Q = -th.flux(u, m.tag("inlet"));
   l.Q_out = th.flux(u, m.tag("outlet"));
   l.P_visc = th.viscous_dissipation(u);
   l.P_in = th.traction_power(u, m.tag("inlet"));
+  if (c.convection) {
+    l.P_kinetic = th.kinetic_flux(u, m.tag("inlet")) + th.kinetic_flux(u, m.tag("outlet"));
+    if (c.outlet_backflow) l.D_backflow = th.backflow_dissipation(u, m.tag("outlet"));
+  }
   if (!c.mesh.leaflet) return l;
   const Eigen::VectorXd r = th.residual(u, old);
   const Vec2 f = th.reaction_force(r, leaflet_nodes);
@@ -69,7 +73,7 @@ BodyFittedLoads loads_of(const TaylorHood &th, const Eigen::VectorXd &u, const E
   l.M = th.reaction_moment(r, leaflet_nodes, m.hinge);
   Vec2 ft = Vec2::Zero();
   double mt = 0;
-  for (const char *face : {"leaflet_up", "leaflet_down"}) {
+  for (const char* face : {"leaflet_up", "leaflet_down"}) {
     ft += th.traction_force(u, m.tag(face));
     mt += th.traction_moment(u, m.tag(face), m.hinge);
   }
@@ -81,7 +85,7 @@ BodyFittedLoads loads_of(const TaylorHood &th, const Eigen::VectorXd &u, const E
 
 }  // namespace
 
-BodyFittedResult solve_body_fitted_fixed_leaflet(const BodyFittedCase &c) {
+BodyFittedResult solve_body_fitted_fixed_leaflet(const BodyFittedCase& c) {
   if (!(c.rho > 0)) throw InvalidInput("bodyfitted.rho", std::to_string(c.rho), "must be positive");
   if (!(c.eta > 0)) throw InvalidInput("bodyfitted.eta", std::to_string(c.eta), "must be positive");
   if (c.t_end > 0 && !(c.dt > 0 && c.dt <= c.t_end))
@@ -96,7 +100,7 @@ BodyFittedResult solve_body_fitted_fixed_leaflet(const BodyFittedCase &c) {
   res.nodes = mesh.num_nodes();
   res.triangles = static_cast<int>(mesh.triangles.size());
   res.smallest_edge = std::numeric_limits<double>::infinity();
-  for (const auto &e : mesh.edges)
+  for (const auto& e : mesh.edges)
     if (e.tag == mesh.tag("leaflet_up") || e.tag == mesh.tag("leaflet_down"))
       if (e.n[0] == mesh.tip || e.n[1] == mesh.tip)
         res.smallest_edge = std::min(res.smallest_edge, (mesh.nodes[e.n[1]] - mesh.nodes[e.n[0]]).norm());
@@ -159,12 +163,19 @@ BodyFittedResult solve_body_fitted_fixed_leaflet(const BodyFittedCase &c) {
   return res;
 }
 
-Extrapolation richardson(const std::vector<double> &f, double ratio) {
+Extrapolation richardson(const std::vector<double>& f, double ratio, double noise) {
   Extrapolation e;
   e.coarse_order = std::numeric_limits<double>::quiet_NaN();
   const std::size_t n = f.size();
   if (n < 3) return e;
-  auto order = [&](double a, double b, double cc, double &p) {
+  const double d_last = std::abs(f[n - 1] - f[n - 2]), d_prev = std::abs(f[n - 2] - f[n - 3]);
+  if (d_last <= noise * std::abs(f[n - 1]) && d_prev <= noise * std::abs(f[n - 1])) {
+    e.at_noise = true;
+    e.value = f[n - 1];
+    e.uncertainty = std::max(d_last, d_prev) / std::abs(f[n - 1]);
+    return e;
+  }
+  auto order = [&](double a, double b, double cc, double& p) {
     const double d1 = a - b, d2 = b - cc;
     if (d2 == 0 || !(d1 / d2 > 1)) return false;
     p = std::log(d1 / d2) / std::log(ratio);

@@ -45,6 +45,9 @@ struct BodyFittedLoads {
   double Q_out = 0;         // through the outlet (equal to Q in a steady state: discrete mass)
   double P_visc = 0;        // int 2 eta D(u):D(u) [erg/(s cm)]
   double P_in = 0;          // work of the inlet traction
+  double P_kinetic = 0;     // Navier–Stokes: rho/2 int (u.n)|u|^2 over inlet + outlet (net kinetic outflow)
+  double D_backflow = 0;    // Navier–Stokes: the outlet backflow term's dissipation
+  // Steady: P_in = P_visc + P_kinetic + D_backflow exactly (the momentum equation tested with u).
   double F_x = 0, F_y = 0;  // force of the fluid on the leaflet [dyn/cm]
   double M = 0;             // its counter-clockwise moment about the hinge
   // The same loads by integrating the discrete traction over the two faces
@@ -64,7 +67,7 @@ struct BodyFittedResult {
 
 // Throws InvalidInput, MeshError, LinearSolverError, or Error (Newton not
 // converged).
-BodyFittedResult solve_body_fitted_fixed_leaflet(const BodyFittedCase &c);
+BodyFittedResult solve_body_fitted_fixed_leaflet(const BodyFittedCase& c);
 
 // Richardson extrapolation of a ladder f[0..n) at a constant refinement ratio
 // (coarse to fine).
@@ -77,7 +80,11 @@ struct Extrapolation {
   double value = 0;         // f_n + (f_n - f_{n-1}) / (ratio^order - 1)
   double uncertainty = 0;   // relative: GCI of the finest level, 1.25 |f_n -
                             // f_{n-1}| / (ratio^p - 1) / |f_n|
+  // The two finest differences are below `noise` |f_n|: the ladder has converged past what the
+  // non-nested meshes resolve (their differences are perturbation noise, no order is defined);
+  // value = f_n, uncertainty = the largest of those two differences relative to |f_n|.
+  bool at_noise = false;
 };
-Extrapolation richardson(const std::vector<double> &f, double ratio = 2.0);
+Extrapolation richardson(const std::vector<double>& f, double ratio = 2.0, double noise = 1e-6);
 
 }  // namespace engine::bodyfitted

@@ -16,7 +16,7 @@ LongLu::~LongLu() {
   if (symbolic_) umfpack_dl_free_symbolic(&symbolic_);
 }
 
-void LongLu::factorise(const LongSparse &a) {
+void LongLu::factorise(const LongSparse& a) {
   const bool same = symbolic_ && a.rows() == a_.rows() && a.nonZeros() == a_.nonZeros() &&
                     std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.cols() + 1, a_.outerIndexPtr()) &&
                     std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), a_.innerIndexPtr());
@@ -44,7 +44,7 @@ void LongLu::factorise(const LongSparse &a) {
   }
 }
 
-Eigen::VectorXd LongLu::solve(const Eigen::VectorXd &b) const {
+Eigen::VectorXd LongLu::solve(const Eigen::VectorXd& b) const {
   if (!numeric_) throw LinearSolverError("UMFPACK (dl) solve before any factorisation");
   double control[UMFPACK_CONTROL], info[UMFPACK_INFO];
   umfpack_dl_defaults(control);

@@ -14,20 +14,20 @@ class LongLu {
  public:
   LongLu() = default;
   ~LongLu();
-  LongLu(const LongLu &) = delete;
-  LongLu &operator=(const LongLu &) = delete;
+  LongLu(const LongLu&) = delete;
+  LongLu& operator=(const LongLu&) = delete;
   // Symbolic (when the pattern changed) and numeric factorisation; throws
   // LinearSolverError.
-  void factorise(const LongSparse &a);
+  void factorise(const LongSparse& a);
   // x = A^{-1} b with the last factorisation followed by iterative refinement
   // against A
   // (|b - A x| <= 1e-13 |b| or 4 sweeps).
-  Eigen::VectorXd solve(const Eigen::VectorXd &b) const;
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
 
  private:
   LongSparse a_;
-  void *symbolic_ = nullptr;
-  void *numeric_ = nullptr;
+  void* symbolic_ = nullptr;
+  void* numeric_ = nullptr;
 };
 
 }  // namespace engine::bodyfitted

@@ -24,17 +24,17 @@ struct GmshSession {
     gmsh::option::setNumber("General.Verbosity", 0);
   }
   ~GmshSession() { gmsh::finalize(); }
-  GmshSession(const GmshSession &) = delete;
-  GmshSession &operator=(const GmshSession &) = delete;
+  GmshSession(const GmshSession&) = delete;
+  GmshSession& operator=(const GmshSession&) = delete;
 };
 
-double segment_distance(const Point &p, const Point &a, const Point &b) {
+double segment_distance(const Point& p, const Point& a, const Point& b) {
   const Point d = b - a;
   const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
   return (p - (a + t * d)).norm();
 }
 
-double cross(const Point &a, const Point &b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Point& a, const Point& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // size = base (r/R)^g inside R, floored where it would reach half the distance
 // r (a fan of elements about as large as their distance to the point), base +
@@ -47,8 +47,8 @@ double graded(double r, double base, double radius, double grading, double growt
   return base * std::pow(rr / radius, grading);
 }
 
-void check_params(const SlitMeshParams &q) {
-  auto positive = [](const char *name, double v) {
+void check_params(const SlitMeshParams& q) {
+  auto positive = [](const char* name, double v) {
     if (!(v > 0) || !std::isfinite(v)) throw InvalidInput(name, std::to_string(v), "must be positive");
   };
   positive("bodyfitted.length", q.length);
@@ -74,27 +74,27 @@ void check_params(const SlitMeshParams &q) {
 
 }  // namespace
 
-int SlitMesh::tag(const std::string &name) const {
+int SlitMesh::tag(const std::string& name) const {
   for (std::size_t i = 0; i < tag_names.size(); ++i)
     if (tag_names[i] == name) return static_cast<int>(i);
   throw InvalidInput("boundary tag", name, "not a tag of the slit mesh");
 }
 
 double SlitMesh::area(int t) const {
-  const auto &k = triangles[t];
+  const auto& k = triangles[t];
   return 0.5 * cross(nodes[k[1]] - nodes[k[0]], nodes[k[2]] - nodes[k[0]]);
 }
 
 Mesh SlitMesh::p1() const {
   Mesh m;
   m.vertices.assign(nodes.begin(), nodes.begin() + num_vertices);
-  for (const auto &t : triangles) m.triangles.push_back({t[0], t[1], t[2]});
-  for (const auto &e : edges) m.boundary_edges.push_back({{e.n[0], e.n[1]}, e.tag});
+  for (const auto& t : triangles) m.triangles.push_back({t[0], t[1], t[2]});
+  for (const auto& e : edges) m.boundary_edges.push_back({{e.n[0], e.n[1]}, e.tag});
   m.tag_names = tag_names;
   return m;
 }
 
-SlitMesh make_slit_mesh(const SlitMeshParams &q) {
+SlitMesh make_slit_mesh(const SlitMeshParams& q) {
   check_params(q);
   const double th = q.theta_deg * std::numbers::pi / 180;
   const Point hinge(q.hinge_x, q.height);
@@ -175,7 +175,7 @@ SlitMesh make_slit_mesh(const SlitMeshParams &q) {
       gmsh::model::mesh::setSizeCallback([&](int, int, double x, double y, double) { return size_at(x, y); });
       try {
         gmsh::model::mesh::generate(2);
-      } catch (const std::exception &e) {
+      } catch (const std::exception& e) {
         throw MeshError(std::string("Gmsh failed to mesh the slit channel: ") + e.what());
       } catch (...) {
         throw MeshError("Gmsh failed to mesh the slit channel");
@@ -228,7 +228,7 @@ SlitMesh make_slit_mesh(const SlitMeshParams &q) {
       if (segment_distance(vertices[v], hinge, tip) > eps) throw MeshError("a leaflet node is off the segment");
       on_leaflet[v] = 1;
     }
-    auto nearest = [&](const Point &p) {
+    auto nearest = [&](const Point& p) {
       int best = -1;
       for (int v = 0; v < static_cast<int>(vertices.size()); ++v)
         if (on_leaflet[v] && (best < 0 || (vertices[v] - p).norm() < (vertices[best] - p).norm())) best = v;
@@ -245,7 +245,7 @@ SlitMesh make_slit_mesh(const SlitMeshParams &q) {
         vertices.push_back(vertices[v]);
       }
     out.hinge_down = copy[out.hinge_up];
-    for (auto &t : tris) {
+    for (auto& t : tris) {
       bool touches = false;
       for (int v : t) touches |= (copy[v] >= 0);
       if (!touches) continue;
@@ -256,7 +256,7 @@ SlitMesh make_slit_mesh(const SlitMeshParams &q) {
         throw MeshError("a triangle at the leaflet has no side (centroid " + std::to_string(c.x()) + ", " +
                         std::to_string(c.y()) + ", distance " + std::to_string(side) + ")");
       if (side > 0)  // downstream face
-        for (int &v : t)
+        for (int& v : t)
           if (copy[v] >= 0) v = copy[v];
     }
     on_leaflet.resize(vertices.size(), 1);
@@ -276,13 +276,13 @@ SlitMesh make_slit_mesh(const SlitMeshParams &q) {
     midpoint.emplace(key, id);
     return id;
   };
-  for (const auto &t : tris) {
+  for (const auto& t : tris) {
     out.triangles.push_back({t[0], t[1], t[2], mid(t[0], t[1]), mid(t[1], t[2]), mid(t[2], t[0])});
     for (int k = 0; k < 3; ++k) ++edge_use[std::minmax(t[k], t[(k + 1) % 3])];
   }
   for (int ti = 0; ti < static_cast<int>(out.triangles.size()); ++ti)
     for (int k = 0; k < 3; ++k) {
-      const auto &t = out.triangles[ti];
+      const auto& t = out.triangles[ti];
       const int a = t[k], b = t[(k + 1) % 3];
       if (edge_use[std::minmax(a, b)] != 1) continue;
       const Point m = 0.5 * (out.nodes[a] + out.nodes[b]);
@@ -317,7 +317,7 @@ SlitMesh make_slit_mesh(const SlitMeshParams &q) {
         up.push_back(v);
         down.push_back(v == out.tip ? v : copy[v]);
       }
-    auto by_distance = [&](std::vector<int> &list) {
+    auto by_distance = [&](std::vector<int>& list) {
       std::sort(list.begin(), list.end(),
                 [&](int a, int b) { return (out.nodes[a] - hinge).norm() < (out.nodes[b] - hinge).norm(); });
     };
@@ -326,11 +326,11 @@ SlitMesh make_slit_mesh(const SlitMeshParams &q) {
     out.leaflet_up_vertices = up;
     out.leaflet_down_vertices = down;
     // Each face is one chain of edges from the hinge to the tip.
-    for (const char *face : {"leaflet_up", "leaflet_down"}) {
+    for (const char* face : {"leaflet_up", "leaflet_down"}) {
       const int tag = out.tag(face);
       double length = 0;
       int count = 0;
-      for (const auto &e : out.edges)
+      for (const auto& e : out.edges)
         if (e.tag == tag) {
           length += (out.nodes[e.n[1]] - out.nodes[e.n[0]]).norm();
           ++count;

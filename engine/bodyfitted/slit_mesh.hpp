@@ -66,7 +66,7 @@ struct SlitMesh {
       leaflet_down_vertices;  // hinge -> tip order, tip in both
 
   int num_nodes() const { return static_cast<int>(nodes.size()); }
-  int tag(const std::string &name) const;  // throws InvalidInput
+  int tag(const std::string& name) const;  // throws InvalidInput
   double area(int t) const;
   // The P1 mesh of the vertices (boundary edges and tags kept), for output and
   // checks.
@@ -76,6 +76,6 @@ struct SlitMesh {
 // Meshes the channel with Gmsh and cuts the slit. Throws MeshError (Gmsh
 // failures, a slit that does not cut cleanly) or InvalidInput (a leaflet that
 // does not fit the channel).
-SlitMesh make_slit_mesh(const SlitMeshParams &params);
+SlitMesh make_slit_mesh(const SlitMeshParams& params);
 
 }  // namespace engine::bodyfitted

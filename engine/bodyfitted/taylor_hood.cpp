@@ -30,6 +30,12 @@ constexpr std::array<TriQuad, 7> kTri{{{{1.0 / 3, 1.0 / 3, 1.0 / 3}, 0.225},
 constexpr double g0 = 0.1127016653792583;
 constexpr std::array<std::array<double, 2>, 3> kEdge{{{g0, 5.0 / 18}, {0.5, 8.0 / 18}, {1 - g0, 5.0 / 18}}};
 
+// 4-point Gauss on [0, 1] (degree 7): the kinetic flux (u . n)|u|^2 of P2 exactly.
+constexpr std::array<std::array<double, 2>, 4> kEdge4{{{0.0694318442029737, 0.1739274225687269},
+                                                       {0.3300094782075719, 0.3260725774312731},
+                                                       {0.6699905217924281, 0.3260725774312731},
+                                                       {0.9305681557970263, 0.1739274225687269}}};
+
 // P2 on an edge a (t=0), b (t=1), midpoint m.
 void edge_basis(double t, double n[3]) {
   n[0] = (1 - t) * (1 - 2 * t);
@@ -44,13 +50,13 @@ struct Element {
   double area;
 };
 
-Element element(const SlitMesh &m, int t) {
+Element element(const SlitMesh& m, int t) {
   Element e;
   e.nodes = m.triangles[t];
   e.vertices = {e.nodes[0], e.nodes[1], e.nodes[2]};
-  const Point &x0 = m.nodes[e.nodes[0]];
-  const Point &x1 = m.nodes[e.nodes[1]];
-  const Point &x2 = m.nodes[e.nodes[2]];
+  const Point& x0 = m.nodes[e.nodes[0]];
+  const Point& x1 = m.nodes[e.nodes[1]];
+  const Point& x2 = m.nodes[e.nodes[2]];
   e.area = m.area(t);
   const double inv = 1.0 / (2 * e.area);
   e.grad_l[0] = Vec2(x1.y() - x2.y(), x2.x() - x1.x()) * inv;
@@ -59,7 +65,7 @@ Element element(const SlitMesh &m, int t) {
   return e;
 }
 
-Vec2 outward_normal(const Point &a, const Point &b) {
+Vec2 outward_normal(const Point& a, const Point& b) {
   const Vec2 d = b - a;
   return Vec2(d.y(), -d.x()) / d.norm();
 }
@@ -79,7 +85,7 @@ void p2_basis(const double l[3], const Vec2 gl[3], double n[6], Vec2 g[6]) {
   }
 }
 
-TaylorHood::TaylorHood(const SlitMesh &mesh, TaylorHoodProblem problem) : mesh_(mesh), problem_(std::move(problem)) {
+TaylorHood::TaylorHood(const SlitMesh& mesh, TaylorHoodProblem problem) : mesh_(mesh), problem_(std::move(problem)) {
   condition_of_tag_.assign(mesh_.tag_names.size(), -1);
   for (std::size_t i = 0; i < problem_.conditions.size(); ++i) {
     const int tag = problem_.conditions[i].tag;
@@ -88,10 +94,10 @@ TaylorHood::TaylorHood(const SlitMesh &mesh, TaylorHoodProblem problem) : mesh_(
     condition_of_tag_[tag] = static_cast<int>(i);
   }
   dirichlet_.assign(num_unknowns(), 0);
-  for (const auto &e : mesh_.edges) {
+  for (const auto& e : mesh_.edges) {
     const int c = condition_of_tag_[e.tag];
     if (c < 0) continue;
-    const auto &bc = problem_.conditions[c];
+    const auto& bc = problem_.conditions[c];
     for (int n : e.n) {
       if (bc.fix_x) dirichlet_[velocity_dof(n, 0)] = 1;
       if (bc.fix_y) dirichlet_[velocity_dof(n, 1)] = 1;
@@ -99,15 +105,15 @@ TaylorHood::TaylorHood(const SlitMesh &mesh, TaylorHoodProblem problem) : mesh_(
   }
 }
 
-void TaylorHood::impose(Eigen::VectorXd &u) const {
+void TaylorHood::impose(Eigen::VectorXd& u) const {
   if (u.size() != num_unknowns()) u = Eigen::VectorXd::Zero(num_unknowns());
   // Fully fixed conditions win at shared corners (a wall node is also an inlet
   // end node).
   for (int pass = 0; pass < 2; ++pass)
-    for (const auto &e : mesh_.edges) {
+    for (const auto& e : mesh_.edges) {
       const int c = condition_of_tag_[e.tag];
       if (c < 0) continue;
-      const auto &bc = problem_.conditions[c];
+      const auto& bc = problem_.conditions[c];
       const bool full = bc.fix_x && bc.fix_y;
       if ((pass == 0) == full) continue;
       for (int n : e.n) {
@@ -118,15 +124,15 @@ void TaylorHood::impose(Eigen::VectorXd &u) const {
     }
 }
 
-Eigen::VectorXd TaylorHood::residual(const Eigen::VectorXd &u, const Eigen::VectorXd &old, LongSparse *jac) const {
-  const TaylorHoodProblem &pb = problem_;
+Eigen::VectorXd TaylorHood::residual(const Eigen::VectorXd& u, const Eigen::VectorXd& old, LongSparse* jac) const {
+  const TaylorHoodProblem& pb = problem_;
   const int nu = num_unknowns();
   Eigen::VectorXd r = Eigen::VectorXd::Zero(nu);
   std::vector<Eigen::Triplet<double, long>> trip;
   if (jac) trip.reserve(static_cast<std::size_t>(mesh_.triangles.size()) * 225);
   const bool newton = pb.convection == Convection::newton;
   const bool convect = pb.convection != Convection::none;
-  const Eigen::VectorXd &wsrc = newton ? u : old;
+  const Eigen::VectorXd& wsrc = newton ? u : old;
 
   for (int t = 0; t < static_cast<int>(mesh_.triangles.size()); ++t) {
     const Element e = element(mesh_, t);
@@ -145,7 +151,7 @@ Eigen::VectorXd TaylorHood::residual(const Eigen::VectorXd &u, const Eigen::Vect
     for (int k = 0; k < 3; ++k) pl[k] = u[dof[12 + k]];
     double rl[15] = {0};
     double jl[15][15] = {{0}};
-    for (const auto &q : kTri) {
+    for (const auto& q : kTri) {
       double n[6];
       Vec2 g[6];
       p2_basis(q.l, e.grad_l, n, g);
@@ -211,18 +217,18 @@ Eigen::VectorXd TaylorHood::residual(const Eigen::VectorXd &u, const Eigen::Vect
   }
 
   // Boundary terms: traction data and the backflow term.
-  for (const auto &e : mesh_.edges) {
+  for (const auto& e : mesh_.edges) {
     const int ci = condition_of_tag_[e.tag];
     if (ci < 0) continue;
-    const auto &bc = pb.conditions[ci];
+    const auto& bc = pb.conditions[ci];
     const bool traction = (bc.pressure != 0 || bc.traction) && !(bc.fix_x && bc.fix_y);
     const bool backflow = bc.backflow && convect;
     if (!traction && !backflow) continue;
-    const Point &xa = mesh_.nodes[e.n[0]];
-    const Point &xb = mesh_.nodes[e.n[1]];
+    const Point& xa = mesh_.nodes[e.n[0]];
+    const Point& xb = mesh_.nodes[e.n[1]];
     const double len = (xb - xa).norm();
     const Vec2 nrm = outward_normal(xa, xb);
-    for (const auto &[s, w] : kEdge) {
+    for (const auto& [s, w] : kEdge) {
       double n[3];
       edge_basis(s, n);
       const Point x = (1 - s) * xa + s * xb;
@@ -267,11 +273,11 @@ Eigen::VectorXd TaylorHood::residual(const Eigen::VectorXd &u, const Eigen::Vect
   return r;
 }
 
-NewtonReport TaylorHood::solve(Eigen::VectorXd &u, const Eigen::VectorXd &old, int max_iterations, double tolerance) {
+NewtonReport TaylorHood::solve(Eigen::VectorXd& u, const Eigen::VectorXd& old, int max_iterations, double tolerance) {
   impose(u);
   NewtonReport rep;
   const int nu = num_unknowns();
-  auto free_norm = [&](const Eigen::VectorXd &r) {
+  auto free_norm = [&](const Eigen::VectorXd& r) {
     double m = 0;
     for (int i = 0; i < nu; ++i)
       if (!dirichlet_[i]) m = std::max(m, std::abs(r[i]));
@@ -313,11 +319,11 @@ NewtonReport TaylorHood::solve(Eigen::VectorXd &u, const Eigen::VectorXd &old, i
               std::to_string(rep.residual / scale) + " of the data)");
 }
 
-double TaylorHood::viscous_dissipation(const Eigen::VectorXd &u) const {
+double TaylorHood::viscous_dissipation(const Eigen::VectorXd& u) const {
   double sum = 0;
   for (int t = 0; t < static_cast<int>(mesh_.triangles.size()); ++t) {
     const Element e = element(mesh_, t);
-    for (const auto &q : kTri) {
+    for (const auto& q : kTri) {
       double n[6];
       Vec2 g[6];
       p2_basis(q.l, e.grad_l, n, g);
@@ -332,12 +338,12 @@ double TaylorHood::viscous_dissipation(const Eigen::VectorXd &u) const {
   return sum;
 }
 
-double TaylorHood::flux(const Eigen::VectorXd &u, int tag) const {
+double TaylorHood::flux(const Eigen::VectorXd& u, int tag) const {
   double sum = 0;
-  for (const auto &e : mesh_.edges) {
+  for (const auto& e : mesh_.edges) {
     if (e.tag != tag) continue;
-    const Point &xa = mesh_.nodes[e.n[0]];
-    const Point &xb = mesh_.nodes[e.n[1]];
+    const Point& xa = mesh_.nodes[e.n[0]];
+    const Point& xb = mesh_.nodes[e.n[1]];
     const Vec2 nrm = outward_normal(xa, xb);
     const double len = (xb - xa).norm();
     // Simpson is exact for the P2 trace
@@ -348,18 +354,56 @@ double TaylorHood::flux(const Eigen::VectorXd &u, int tag) const {
   return sum;
 }
 
-double TaylorHood::traction_power(const Eigen::VectorXd &u, int tag) const {
-  const int ci = condition_of_tag_[tag];
-  if (ci < 0) return 0;
-  const auto &bc = problem_.conditions[ci];
+double TaylorHood::kinetic_flux(const Eigen::VectorXd& u, int tag) const {
   double sum = 0;
-  for (const auto &e : mesh_.edges) {
+  for (const auto& e : mesh_.edges) {
     if (e.tag != tag) continue;
-    const Point &xa = mesh_.nodes[e.n[0]];
-    const Point &xb = mesh_.nodes[e.n[1]];
+    const Point& xa = mesh_.nodes[e.n[0]];
+    const Point& xb = mesh_.nodes[e.n[1]];
     const Vec2 nrm = outward_normal(xa, xb);
     const double len = (xb - xa).norm();
-    for (const auto &[s, w] : kEdge) {
+    for (const auto& [s, w] : kEdge4) {  // (u.n)|u|^2 is of degree 6 on an edge
+      double n[3];
+      edge_basis(s, n);
+      Vec2 uq = Vec2::Zero();
+      for (int a = 0; a < 3; ++a) uq += n[a] * Vec2(u[velocity_dof(e.n[a], 0)], u[velocity_dof(e.n[a], 1)]);
+      sum += w * len * 0.5 * problem_.rho * uq.dot(nrm) * uq.squaredNorm();
+    }
+  }
+  return sum;
+}
+
+double TaylorHood::backflow_dissipation(const Eigen::VectorXd& u, int tag) const {
+  double sum = 0;
+  for (const auto& e : mesh_.edges) {
+    if (e.tag != tag) continue;
+    const Point& xa = mesh_.nodes[e.n[0]];
+    const Point& xb = mesh_.nodes[e.n[1]];
+    const Vec2 nrm = outward_normal(xa, xb);
+    const double len = (xb - xa).norm();
+    for (const auto& [s, w] : kEdge) {
+      double n[3];
+      edge_basis(s, n);
+      Vec2 uq = Vec2::Zero();
+      for (int a = 0; a < 3; ++a) uq += n[a] * Vec2(u[velocity_dof(e.n[a], 0)], u[velocity_dof(e.n[a], 1)]);
+      sum -= w * len * 0.5 * problem_.rho * std::min(uq.dot(nrm), 0.0) * uq.squaredNorm();
+    }
+  }
+  return sum;
+}
+
+double TaylorHood::traction_power(const Eigen::VectorXd& u, int tag) const {
+  const int ci = condition_of_tag_[tag];
+  if (ci < 0) return 0;
+  const auto& bc = problem_.conditions[ci];
+  double sum = 0;
+  for (const auto& e : mesh_.edges) {
+    if (e.tag != tag) continue;
+    const Point& xa = mesh_.nodes[e.n[0]];
+    const Point& xb = mesh_.nodes[e.n[1]];
+    const Vec2 nrm = outward_normal(xa, xb);
+    const double len = (xb - xa).norm();
+    for (const auto& [s, w] : kEdge) {
       double n[3];
       edge_basis(s, n);
       Vec2 tr = -bc.pressure * nrm;
@@ -372,13 +416,13 @@ double TaylorHood::traction_power(const Eigen::VectorXd &u, int tag) const {
   return sum;
 }
 
-Vec2 TaylorHood::reaction_force(const Eigen::VectorXd &r, const std::vector<int> &nodes) const {
+Vec2 TaylorHood::reaction_force(const Eigen::VectorXd& r, const std::vector<int>& nodes) const {
   Vec2 f = Vec2::Zero();
   for (int n : nodes) f -= Vec2(r[velocity_dof(n, 0)], r[velocity_dof(n, 1)]);
   return f;
 }
 
-double TaylorHood::reaction_moment(const Eigen::VectorXd &r, const std::vector<int> &nodes, const Point &c) const {
+double TaylorHood::reaction_moment(const Eigen::VectorXd& r, const std::vector<int>& nodes, const Point& c) const {
   double m = 0;
   for (int n : nodes) {
     const Vec2 d = mesh_.nodes[n] - c;
@@ -387,16 +431,16 @@ double TaylorHood::reaction_moment(const Eigen::VectorXd &r, const std::vector<i
   return m;
 }
 
-Vec2 TaylorHood::traction_force(const Eigen::VectorXd &u, int tag) const {
+Vec2 TaylorHood::traction_force(const Eigen::VectorXd& u, int tag) const {
   Vec2 f = Vec2::Zero();
-  for (const auto &ed : mesh_.edges) {
+  for (const auto& ed : mesh_.edges) {
     if (ed.tag != tag) continue;
     const Element e = element(mesh_, ed.triangle);
-    const Point &xa = mesh_.nodes[ed.n[0]];
-    const Point &xb = mesh_.nodes[ed.n[1]];
+    const Point& xa = mesh_.nodes[ed.n[0]];
+    const Point& xb = mesh_.nodes[ed.n[1]];
     const Vec2 nrm = outward_normal(xa, xb);
     const double len = (xb - xa).norm();
-    for (const auto &[s, w] : kEdge) {
+    for (const auto& [s, w] : kEdge) {
       double l[3] = {0, 0, 0};
       l[ed.local] = 1 - s;
       l[(ed.local + 1) % 3] = s;
@@ -417,16 +461,16 @@ Vec2 TaylorHood::traction_force(const Eigen::VectorXd &u, int tag) const {
   return f;
 }
 
-double TaylorHood::traction_moment(const Eigen::VectorXd &u, int tag, const Point &c) const {
+double TaylorHood::traction_moment(const Eigen::VectorXd& u, int tag, const Point& c) const {
   double m = 0;
-  for (const auto &ed : mesh_.edges) {
+  for (const auto& ed : mesh_.edges) {
     if (ed.tag != tag) continue;
     const Element e = element(mesh_, ed.triangle);
-    const Point &xa = mesh_.nodes[ed.n[0]];
-    const Point &xb = mesh_.nodes[ed.n[1]];
+    const Point& xa = mesh_.nodes[ed.n[0]];
+    const Point& xb = mesh_.nodes[ed.n[1]];
     const Vec2 nrm = outward_normal(xa, xb);
     const double len = (xb - xa).norm();
-    for (const auto &[s, w] : kEdge) {
+    for (const auto& [s, w] : kEdge) {
       double l[3] = {0, 0, 0};
       l[ed.local] = 1 - s;
       l[(ed.local + 1) % 3] = s;
@@ -449,9 +493,9 @@ double TaylorHood::traction_moment(const Eigen::VectorXd &u, int tag, const Poin
   return m;
 }
 
-std::vector<int> TaylorHood::nodes_on(const std::vector<int> &tags) const {
+std::vector<int> TaylorHood::nodes_on(const std::vector<int>& tags) const {
   std::vector<int> out;
-  for (const auto &e : mesh_.edges)
+  for (const auto& e : mesh_.edges)
     if (std::find(tags.begin(), tags.end(), e.tag) != tags.end()) out.insert(out.end(), e.n.begin(), e.n.end());
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());

@@ -24,7 +24,7 @@
 namespace engine::bodyfitted {
 
 using Vec2 = Eigen::Vector2d;
-using Field = std::function<Vec2(const Point &)>;
+using Field = std::function<Vec2(const Point&)>;
 
 // Conditions on one boundary tag. Components not fixed get the natural traction
 // term.
@@ -57,48 +57,52 @@ struct NewtonReport {
 
 class TaylorHood {
  public:
-  TaylorHood(const SlitMesh &mesh, TaylorHoodProblem problem);
+  TaylorHood(const SlitMesh& mesh, TaylorHoodProblem problem);
 
   int num_unknowns() const { return 2 * mesh_.num_nodes() + mesh_.num_vertices; }
   int velocity_dof(int node, int c) const { return 2 * node + c; }
   int pressure_dof(int vertex) const { return 2 * mesh_.num_nodes() + vertex; }
-  const SlitMesh &mesh() const { return mesh_; }
-  TaylorHoodProblem &problem() { return problem_; }
+  const SlitMesh& mesh() const { return mesh_; }
+  TaylorHoodProblem& problem() { return problem_; }
 
   // R(U) (all dofs, no condition applied; continuity rows -(q, div u)); `old`
   // is u^n (used when inv_dt > 0 and as w for lagged convection). With
   // `jacobian`, also dR/dU.
-  Eigen::VectorXd residual(const Eigen::VectorXd &u, const Eigen::VectorXd &old, LongSparse *jacobian = nullptr) const;
+  Eigen::VectorXd residual(const Eigen::VectorXd& u, const Eigen::VectorXd& old, LongSparse* jacobian = nullptr) const;
   // Sets the Dirichlet values in u.
-  void impose(Eigen::VectorXd &u) const;
+  void impose(Eigen::VectorXd& u) const;
   // Newton on the free dofs from u (Dirichlet values imposed first); one exact
   // step for a linear problem plus a check. Throws Divergence-free engine
   // errors: LinearSolverError, or Error when it does not converge within
   // max_iterations.
-  NewtonReport solve(Eigen::VectorXd &u, const Eigen::VectorXd &old, int max_iterations = 25, double tolerance = 1e-10);
-  const std::vector<char> &dirichlet() const { return dirichlet_; }
+  NewtonReport solve(Eigen::VectorXd& u, const Eigen::VectorXd& old, int max_iterations = 25, double tolerance = 1e-10);
+  const std::vector<char>& dirichlet() const { return dirichlet_; }
 
   // Quantities of a state.
-  double viscous_dissipation(const Eigen::VectorXd &u) const;  // int 2 eta D:D (or eta |grad u|^2)
-  double flux(const Eigen::VectorXd &u,
-              int tag) const;  // int u . n over the tag (outward)
-  double traction_power(const Eigen::VectorXd &u,
+  double viscous_dissipation(const Eigen::VectorXd& u) const;  // int 2 eta D:D (or eta |grad u|^2)
+  double flux(const Eigen::VectorXd& u,
+              int tag) const;
+  // rho/2 int (u . n) |u|^2 over the tag (the kinetic-energy outflow the Temam form produces) and
+  // the backflow term's dissipation -rho/2 int min(u . n, 0) |u|^2 (w = u).
+  double kinetic_flux(const Eigen::VectorXd& u, int tag) const;
+  double backflow_dissipation(const Eigen::VectorXd& u, int tag) const;  // int u . n over the tag (outward)
+  double traction_power(const Eigen::VectorXd& u,
                         int tag) const;  // int t_data . u (the imposed traction's work)
   // Reaction load on the velocity nodes `nodes` (from the residual r = R(u)):
   // force = -sum r_i, moment about c (counter-clockwise) = -sum r_i . (e_z x
   // (x_i - c)).
-  Vec2 reaction_force(const Eigen::VectorXd &r, const std::vector<int> &nodes) const;
-  double reaction_moment(const Eigen::VectorXd &r, const std::vector<int> &nodes, const Point &c) const;
+  Vec2 reaction_force(const Eigen::VectorXd& r, const std::vector<int>& nodes) const;
+  double reaction_moment(const Eigen::VectorXd& r, const std::vector<int>& nodes, const Point& c) const;
   // The same load by integrating the discrete traction -sigma(u_h, p_h) n over
   // the tag's edges (for comparison only: it converges slowly where the stress
   // is singular).
-  Vec2 traction_force(const Eigen::VectorXd &u, int tag) const;
-  double traction_moment(const Eigen::VectorXd &u, int tag, const Point &c) const;
+  Vec2 traction_force(const Eigen::VectorXd& u, int tag) const;
+  double traction_moment(const Eigen::VectorXd& u, int tag, const Point& c) const;
   // Velocity nodes on the tags (vertices and midpoints), sorted and unique.
-  std::vector<int> nodes_on(const std::vector<int> &tags) const;
+  std::vector<int> nodes_on(const std::vector<int>& tags) const;
 
  private:
-  const SlitMesh &mesh_;
+  const SlitMesh& mesh_;
   TaylorHoodProblem problem_;
   std::vector<char> dirichlet_;  // per dof
   std::vector<int> condition_of_tag_;

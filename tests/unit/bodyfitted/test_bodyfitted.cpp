@@ -65,11 +65,11 @@ TEST(SlitMesh, FacesAreDuplicatedAndTheTipIsShared) {
       partner[m.leaflet_up_vertices[i]] = m.leaflet_down_vertices[i];
     const double th = theta * std::numbers::pi / 180;
     const Point dir(std::cos(th), -std::sin(th));
-    for (const auto &t : m.triangles) {
+    for (const auto& t : m.triangles) {
       std::set<int> ids(t.begin(), t.begin() + 3);
       const Point c = (m.nodes[t[0]] + m.nodes[t[1]] + m.nodes[t[2]]) / 3.0;
       const double side = dir.x() * (c.y() - m.hinge.y()) - dir.y() * (c.x() - m.hinge.x());
-      for (const auto &[up, down] : partner) {
+      for (const auto& [up, down] : partner) {
         EXPECT_FALSE(ids.count(up) && ids.count(down));
         if (ids.count(up)) {
           EXPECT_LT(side, 0);
@@ -80,10 +80,10 @@ TEST(SlitMesh, FacesAreDuplicatedAndTheTipIsShared) {
       }
     }
     // Each face: a chain of edges of total length L, the domain on its side.
-    for (const char *face : {"leaflet_up", "leaflet_down"}) {
+    for (const char* face : {"leaflet_up", "leaflet_down"}) {
       double length = 0;
       int edges = 0;
-      for (const auto &e : m.edges)
+      for (const auto& e : m.edges)
         if (e.tag == m.tag(face)) {
           length += (m.nodes[e.n[1]] - m.nodes[e.n[0]]).norm();
           ++edges;
@@ -96,7 +96,7 @@ TEST(SlitMesh, FacesAreDuplicatedAndTheTipIsShared) {
     EXPECT_NO_THROW(engine::validate(m.p1()));
     // Graded: the tip edges are much smaller than h.
     double tip_edge = 1;
-    for (const auto &e : m.edges)
+    for (const auto& e : m.edges)
       if (e.n[0] == m.tip || e.n[1] == m.tip) tip_edge = std::min(tip_edge, (m.nodes[e.n[1]] - m.nodes[e.n[0]]).norm());
     EXPECT_LT(tip_edge, 0.1 / 16);
   }
@@ -113,7 +113,7 @@ TEST(TaylorHood, PoiseuilleIsExact) {
   mp.far_factor = 1.0;
   const SlitMesh m = make_slit_mesh(mp);
   const double eta = 0.3, G = 0.9;
-  auto exact = [&](const Point &x) { return Vec2(G / (2 * eta) * (1 - x.y() * x.y()), 0.0); };
+  auto exact = [&](const Point& x) { return Vec2(G / (2 * eta) * (1 - x.y() * x.y()), 0.0); };
   for (bool symmetric : {false, true}) {
     TaylorHoodProblem pb;
     pb.eta = eta;
@@ -125,8 +125,8 @@ TEST(TaylorHood, PoiseuilleIsExact) {
     axis.fix_y = true;
     if (symmetric) {  // sigma n = -p n + (0, -G y n_x): the shear eta du_x/dy =
                       // -G y on the ends
-      inlet.traction = [&](const Point &x) { return Vec2(0.0, G * x.y()); };
-      outlet.traction = [&](const Point &x) { return Vec2(0.0, -G * x.y()); };
+      inlet.traction = [&](const Point& x) { return Vec2(0.0, G * x.y()); };
+      outlet.traction = [&](const Point& x) { return Vec2(0.0, -G * x.y()); };
     }
     pb.conditions = {inlet, outlet, wall, axis};
     TaylorHood th(m, pb);
@@ -175,9 +175,9 @@ Manufactured manufactured(double h) {
   mp.far_factor = 1.0;
   mp.corner_radius = 1e-3;  // no corner refinement: the solution is smooth
   const SlitMesh m = make_slit_mesh(mp);
-  auto uex = [](const Point &x) { return Vec2(std::sin(x.x()) * std::cos(x.y()), -std::cos(x.x()) * std::sin(x.y())); };
-  auto pex = [](const Point &x) { return std::cos(x.x()) * std::sin(x.y()); };
-  auto sigma = [&](const Point &x) {  // exact stress
+  auto uex = [](const Point& x) { return Vec2(std::sin(x.x()) * std::cos(x.y()), -std::cos(x.x()) * std::sin(x.y())); };
+  auto pex = [](const Point& x) { return std::cos(x.x()) * std::sin(x.y()); };
+  auto sigma = [&](const Point& x) {  // exact stress
     const double c = std::cos(x.x()) * std::cos(x.y());
     Eigen::Matrix2d s;
     s << -pex(x) + 2 * eta * c, 0.0, 0.0, -pex(x) - 2 * eta * c;
@@ -187,17 +187,17 @@ Manufactured manufactured(double h) {
   pb.rho = rho;
   pb.eta = eta;
   pb.convection = Convection::newton;
-  pb.body_force = [&](const Point &x) {
+  pb.body_force = [&](const Point& x) {
     const double sx = std::sin(x.x()), cx = std::cos(x.x()), sy = std::sin(x.y()), cy = std::cos(x.y());
     return Vec2(2 * eta * sx * cy - sx * sy + rho * sx * cx, -2 * eta * cx * sy + cx * cy + rho * sy * cy);
   };
   TagCondition inlet = on(m.tag("inlet")), outlet = on(m.tag("outlet")), wall = on(m.tag("wall")),
                axis = on(m.tag("axis"));
-  for (TagCondition *c : {&inlet, &wall, &axis}) {
+  for (TagCondition* c : {&inlet, &wall, &axis}) {
     c->fix_x = c->fix_y = true;
     c->value = uex;
   }
-  outlet.traction = [&](const Point &x) { return Vec2(sigma(x) * Vec2(1.0, 0.0)); };
+  outlet.traction = [&](const Point& x) { return Vec2(sigma(x) * Vec2(1.0, 0.0)); };
   pb.conditions = {inlet, outlet, wall, axis};
   TaylorHood th(m, pb);
   Eigen::VectorXd u;
@@ -207,12 +207,12 @@ Manufactured manufactured(double h) {
   const double ql[3][3] = {{2.0 / 3, 1.0 / 6, 1.0 / 6}, {1.0 / 6, 2.0 / 3, 1.0 / 6}, {1.0 / 6, 1.0 / 6, 2.0 / 3}};
   double eu = 0, ep = 0;
   for (int t = 0; t < static_cast<int>(m.triangles.size()); ++t) {
-    const auto &k = m.triangles[t];
+    const auto& k = m.triangles[t];
     const Point &x0 = m.nodes[k[0]], &x1 = m.nodes[k[1]], &x2 = m.nodes[k[2]];
     const double a = m.area(t);
     Vec2 gl[3] = {Vec2(x1.y() - x2.y(), x2.x() - x1.x()) / (2 * a), Vec2(x2.y() - x0.y(), x0.x() - x2.x()) / (2 * a),
                   Vec2(x0.y() - x1.y(), x1.x() - x0.x()) / (2 * a)};
-    for (const auto &l : ql) {  // degree-2 rule: enough for an error order
+    for (const auto& l : ql) {  // degree-2 rule: enough for an error order
       double n[6];
       Vec2 g[6];
       p2_basis(l, gl, n, g);
@@ -231,7 +231,7 @@ Manufactured manufactured(double h) {
   // Gauss per edge).
   Vec2 exact_force = Vec2::Zero();
   const std::vector<int> tags{m.tag("inlet"), m.tag("wall"), m.tag("axis")};
-  for (const auto &e : m.edges) {
+  for (const auto& e : m.edges) {
     if (std::find(tags.begin(), tags.end(), e.tag) == tags.end()) continue;
     const Point a = m.nodes[e.n[0]], b = m.nodes[e.n[1]];
     const Vec2 d = b - a;
@@ -267,7 +267,7 @@ TEST(TaylorHood, ManufacturedNavierStokesConvergesAtOrderThreeAndReactionsBeatTr
   // and 2.
   EXPECT_GT(std::log2(r[1].l2u / r[2].l2u), 2.6);
   EXPECT_GT(std::log2(r[1].l2p / r[2].l2p), 1.7);
-  for (const auto &x : r) EXPECT_LT(x.reaction_error, x.traction_error);
+  for (const auto& x : r) EXPECT_LT(x.reaction_error, x.traction_error);
   EXPECT_LT(r[2].reaction_error, 1e-4);
 }
 
@@ -280,7 +280,7 @@ TEST(BodyFitted, FixedLeafletStokesCoarse) {
     BodyFittedCase c;
     c.mesh = leaflet_mesh(theta, 1.0 / 16);
     const BodyFittedResult r = solve_body_fitted_fixed_leaflet(c);
-    const BodyFittedLoads &l = r.loads;
+    const BodyFittedLoads& l = r.loads;
     std::printf(
         "theta %g: %d vertices, %d unknowns, Q %.4f, P_visc %.2f, F_x "
         "%.4f (traction %.4f), M %.4f (traction %.4f)\n",
@@ -307,6 +307,60 @@ TEST(BodyFitted, RichardsonOnAKnownSequence) {
   EXPECT_NEAR(e.order, 2.0, 1e-12);
   EXPECT_NEAR(e.value, 1.0, 1e-12);
   EXPECT_FALSE(richardson({1.0, 0.9, 0.95}).asymptotic);  // not monotone
+  const Extrapolation flat = richardson({2.0, 2.0 + 1e-7, 2.0 - 1e-7});
+  EXPECT_TRUE(flat.at_noise);
+  EXPECT_NEAR(flat.uncertainty, 1e-7, 1e-9);
+}
+
+}  // namespace
+
+namespace {
+
+// Steady Navier–Stokes at a fixed angle (45°, p_in = 50: Re ~ 100 on the jet) by Newton from Stokes
+// with continuation in p_in: converges, and the discrete energy identity of the Temam form tested
+// with u, P_in = P_visc + kinetic outflow + backflow dissipation, holds to the Newton tolerance.
+TEST(BodyFitted, SteadyNavierStokesNewton) {
+  BodyFittedCase c;
+  c.mesh = leaflet_mesh(45.0, 1.0 / 8);
+  c.convection = true;
+  c.inlet_pressure = 50.0;
+  c.continuation_steps = 4;
+  const BodyFittedResult r = solve_body_fitted_fixed_leaflet(c);
+  const BodyFittedLoads& l = r.loads;
+  std::printf("steady NS 45°, p_in 50, h 1/8: Newton %d, Q %.5f, P_in %.4f = P_visc %.4f + kinetic %.4f + backflow %.2e, F_x %.4f, M %.4f\n",
+              r.newton_iterations, l.Q, l.P_in, l.P_visc, l.P_kinetic, l.D_backflow, l.F_x, l.M);
+  EXPECT_LE(r.newton_iterations, 30);
+  EXPECT_NEAR(l.P_in, l.P_visc + l.P_kinetic + l.D_backflow, 1e-7 * l.P_in);
+  EXPECT_NEAR(l.Q, l.Q_out, 1e-9 * l.Q);
+  EXPECT_GT(l.P_kinetic, 0.3 * l.P_in);  // inertia matters: the jet carries its kinetic energy out
+  EXPECT_GT(l.F_x, 0);
+  EXPECT_GT(l.M, 0);
+}
+
+// Unsteady Navier–Stokes from rest under a constant p_in, backward Euler: the SPEC's semi-implicit
+// step and the fully implicit (Newton) step agree to O(dt); mass in = out every step; the flow
+// accelerates.
+TEST(BodyFitted, UnsteadyNavierStokesFromRest) {
+  std::vector<BodyFittedLoads> last;
+  for (bool semi : {true, false}) {
+    BodyFittedCase c;
+    c.mesh = leaflet_mesh(20.0, 1.0 / 8);
+    c.convection = true;
+    c.t_end = 0.02;
+    c.dt = 2e-3;
+    c.semi_implicit = semi;
+    const BodyFittedResult r = solve_body_fitted_fixed_leaflet(c);
+    ASSERT_EQ(r.history.size(), 10u);
+    for (std::size_t k = 0; k < r.history.size(); ++k) {
+      EXPECT_NEAR(r.history[k].Q, r.history[k].Q_out, 1e-9 * std::abs(r.history[k].Q));
+      if (k) EXPECT_GT(r.history[k].Q, r.history[k - 1].Q);
+    }
+    std::printf("unsteady NS 20°, h 1/8, dt 2e-3, t = 0.02 (%s): Q %.5f, F_x %.5f, M %.5f\n",
+                semi ? "semi-implicit" : "implicit", r.loads.Q, r.loads.F_x, r.loads.M);
+    last.push_back(r.loads);
+  }
+  EXPECT_NEAR(last[0].Q, last[1].Q, 0.02 * last[1].Q);
+  EXPECT_NEAR(last[0].M, last[1].M, 0.02 * std::abs(last[1].M));
 }
 
 }  // namespace
