@@ -30,7 +30,6 @@ struct Reference {
 };
 
 std::array<Reference, 4> g_reference;
-bool g_have_reference = false;
 
 void print_extrapolation(const char* name, const std::vector<double>& f, double& value) {
   const Extrapolation e = richardson(f);
@@ -55,7 +54,10 @@ void print_extrapolation(const char* name, const std::vector<double>& f, double&
   EXPECT_LE(e.uncertainty, 2e-3) << name;
 }
 
-TEST(BodyFittedReference, StokesLadderRichardson) {
+void embedded_against_reference();
+
+// One test (ctest runs each test in its own process): the ladder, then the embedded method against it.
+TEST(BodyFittedReference, StokesLadderAndEmbeddedGap) {
   for (std::size_t a = 0; a < kAngles.size(); ++a) {
     std::vector<double> q, m, fx, fy, pv;
     std::printf("theta = %g deg\n  level  vertices  unknowns  tip edge   Q            P_visc       F_x          F_y         "
@@ -91,12 +93,11 @@ TEST(BodyFittedReference, StokesLadderRichardson) {
     }
     std::fflush(stdout);
   }
-  g_have_reference = true;
+  embedded_against_reference();
 }
 
 // The embedded method at h = 1/16, 1/32, 1/64 against the reference: one table.
-TEST(BodyFittedReference, EmbeddedAgainstReference) {
-  ASSERT_TRUE(g_have_reference) << "run with StokesLadderRichardson first (same binary)";
+void embedded_against_reference() {
   std::printf("| θ | h | Q | gap | M | gap | F_x | gap | leakage S/(p_in Q) |\n|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t a = 0; a < kAngles.size(); ++a) {
     const Reference& ref = g_reference[a];
