@@ -112,6 +112,14 @@ struct LimitsConfig {
   bool operator==(const LimitsConfig&) const = default;
 };
 
+// The body-fitted reference (engine/bodyfitted/): a steady fixed-leaflet case solved also on a
+// slit mesh with P2/P1, the gaps written to reference.json (docs/results.md).
+struct ReferenceConfig {
+  bool body_fitted{};
+  double h{};  // body-fitted size along the leaflet [cm] (2h far away, graded to the tip)
+  bool operator==(const ReferenceConfig&) const = default;
+};
+
 struct CaseConfig {
   GeometryConfig geometry;
   MeshConfig mesh;
@@ -123,6 +131,7 @@ struct CaseConfig {
   SectionsConfig sections;
   OutputConfig output;
   LimitsConfig limits;
+  ReferenceConfig reference;
   bool operator==(const CaseConfig&) const = default;
 };
 

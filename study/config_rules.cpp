@@ -174,6 +174,15 @@ double wall_height(const GeometryConfig& g, double x) {
 
 bool varies_along_x(const GeometryConfig& g) { return g.sinus || g.aorta_height != g.height; }
 
+void reference_rules(const Resolver& r, const CaseConfig& c) {
+  if (!c.reference.body_fitted) return;
+  if (c.time.mode != TimeMode::steady || c.valve.mode != ValveMode::fixed || c.inlet.kind != InletKind::constant ||
+      varies_along_x(c.geometry))
+    r.fail("reference", "body_fitted", true,
+           "the body-fitted reference solves steady fixed-leaflet cases with a constant inlet in the straight channel "
+           "(time.mode steady, valve.mode fixed, inlet.kind constant, no sinus, aorta_height = height)");
+}
+
 void apply_rules(const Resolver& r, CaseConfig& c) {
   geometry_rules(r, c);
   inlet_rules(r, c);
@@ -181,6 +190,7 @@ void apply_rules(const Resolver& r, CaseConfig& c) {
   time_rules(r, c);
   section_rules(r, c);
   output_rules(r, c);
+  reference_rules(r, c);
 }
 
 }  // namespace study::detail

@@ -249,6 +249,15 @@ std::vector<Parameter> build_schema() {
       // limits
       number(&C::limits, &LimitsConfig::wall_time_s,
              {"limits.wall_time_s", 3600.0, "(0, inf)", "s", "a case running longer fails with this reason"}),
+      // reference
+      boolean(&C::reference, &ReferenceConfig::body_fitted,
+              {"reference.body_fitted", false, "", "",
+               "also solve the case body-fitted (slit mesh, P2/P1, reaction loads) and write reference.json with the "
+               "gaps of Q, P_visc, F_x, F_y, M",
+               "time.mode steady, valve.mode fixed, inlet.kind constant, straight channel"}),
+      number(&C::reference, &ReferenceConfig::h,
+             {"reference.h", 0.03125, "(0, 0.25]", "cm",
+              "body-fitted mesh size along the leaflet (2h far away, graded towards the tip)"}),
   };
 }
 

@@ -150,6 +150,22 @@ engine::CaseInput to_case_input(const CaseConfig& c, const std::filesystem::path
   return in;
 }
 
+engine::bodyfitted::BodyFittedCase to_body_fitted_case(const CaseConfig& c) {
+  engine::bodyfitted::BodyFittedCase b;
+  b.mesh.length = c.geometry.length;
+  b.mesh.height = c.geometry.height;
+  b.mesh.hinge_x = c.valve.hinge_x;
+  b.mesh.leaflet_length = c.valve.length;
+  b.mesh.theta_deg = c.valve.fixed_deg;
+  b.mesh.h = c.reference.h;
+  b.rho = c.fluid.rho;
+  b.eta = c.fluid.eta;
+  b.convection = c.fluid.convection;
+  b.inlet_pressure = c.inlet.pressure;
+  b.outlet_pressure = c.inlet.outlet_pressure;
+  return b;  // symmetric form, u_y = 0 on the inlet, outlet backflow term: the engine's channel defaults
+}
+
 std::string protocol_path(std::string_view engine_parameter) {
   for (const auto& [engine_name, path] : kRenamed)
     if (engine_name == engine_parameter) return std::string(path);

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "engine/bodyfitted/body_fitted.hpp"
 #include "engine/common/errors.hpp"
 #include "engine/run/case_input.hpp"
 #include "study/case_config.hpp"
@@ -15,6 +16,8 @@ namespace study {
 // The engine input of a case writing its files into `folder` (empty: none). Throws
 // engine::InvalidInput for a value the engine's components refuse (e.g. the pulse phases).
 engine::CaseInput to_case_input(const CaseConfig& config, const std::filesystem::path& folder);
+// The body-fitted reference of a steady fixed-leaflet case (reference.body_fitted).
+engine::bodyfitted::BodyFittedCase to_body_fitted_case(const CaseConfig& config);
 
 // The protocol path of an engine parameter name ("valve.fixed_theta_deg" -> "valve.fixed_deg");
 // "" when it has none.

@@ -43,6 +43,7 @@ std::vector<std::string> includes_of(const fs::path& file) {
 
 TEST(Seams, StudyReachesTheEngineThroughItsEntryHeadersOnly) {
   const std::set<std::string> entry{"engine/run/run.hpp", "engine/run/case_input.hpp", "engine/run/observer.hpp",
+                                    "engine/bodyfitted/body_fitted.hpp",
                                     "engine/probes/line_probe.hpp", "engine/common/errors.hpp"};
   int checked = 0;
   for (const fs::path& file : sources_of("study"))

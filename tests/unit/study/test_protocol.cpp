@@ -172,8 +172,8 @@ TEST(Resolve, EveryKeyPresent) {
   const json j = study::to_json(study::default_config());
   const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 4},     {"fluid", 6},   {"inlet", 12},
                                                        {"valve", 11},   {"coupling", 6}, {"time", 6},    {"sections", 5},
-                                                       {"output", 2},   {"limits", 1}};
-  EXPECT_EQ(j.size(), 10u);
+                                                       {"output", 2},   {"limits", 1},   {"reference", 2}};
+  EXPECT_EQ(j.size(), 11u);
   for (const auto& [section, n] : sizes) EXPECT_EQ(j.at(section).size(), n) << section;
   EXPECT_TRUE(j["sections"]["doppler_x"].is_null());
   EXPECT_EQ(j["valve"]["mode"], "free");
