@@ -6,7 +6,7 @@
 // P_in = P_visc + kinetic outflow + backflow dissipation at every level, the finest differences of
 // Q, F_x and M below 0.2 % (the orders are printed: unstructured meshes, not asserted).
 //
-// Reproduce (10 to 15 minutes on the shared 2-core machine):
+// Reproduce (6 minutes on the shared 2-core machine):
 //   OPENBLAS_NUM_THREADS=1 build/tests/test_bodyfitted_navier_stokes_long
 #include <gtest/gtest.h>
 
