@@ -133,6 +133,14 @@ struct UncertaintyConfig {
   bool operator==(const UncertaintyConfig&) const = default;
 };
 
+// The body-fitted reference (engine/bodyfitted/): a steady fixed-leaflet case solved also on a
+// slit mesh with P2/P1, the gaps written to reference.json (docs/results.md).
+struct ReferenceConfig {
+  bool body_fitted{};
+  double h{};  // body-fitted size along the leaflet [cm] (2h far away, graded to the tip)
+  bool operator==(const ReferenceConfig&) const = default;
+};
+
 struct CaseConfig {
   GeometryConfig geometry;
   MeshConfig mesh;
@@ -146,6 +154,7 @@ struct CaseConfig {
   OutputConfig output;
   LimitsConfig limits;
   UncertaintyConfig uncertainty;
+  ReferenceConfig reference;
   bool operator==(const CaseConfig&) const = default;
 };
 

@@ -536,6 +536,7 @@ Protocol parse_protocol(const json& protocol, const std::string& default_name) {
       e.name = d.name + "-coarse";
       e.merged["mesh"]["h"] = coarse_h;
       e.merged["uncertainty"]["mesh_ratio"] = 1.0;
+      e.merged["reference"]["body_fitted"] = false;  // the reference is the fine case's
       // A coarse mesh.h out of range is reported at the key that made it.
       const auto ratio_origin = e.origins.find("uncertainty.mesh_ratio");
       const std::string origin = ratio_origin == e.origins.end() ? "uncertainty.mesh_ratio" : ratio_origin->second;

@@ -270,6 +270,15 @@ std::vector<Parameter> build_schema() {
              {"uncertainty.order", 1.0, "(0, 4]", "1", "order of convergence assumed for the error bar"}),
       number(&C::uncertainty, &UncertaintyConfig::safety_factor,
              {"uncertainty.safety_factor", 3.0, "[1, 10]", "1", "safety factor of the grid-convergence index (3: two grids)"}),
+      // reference
+      boolean(&C::reference, &ReferenceConfig::body_fitted,
+              {"reference.body_fitted", false, "", "",
+               "also solve the case body-fitted (slit mesh, P2/P1, reaction loads) and write reference.json with the "
+               "gaps of Q, P_visc, F_x, F_y, M",
+               "time.mode steady, valve.mode fixed, inlet.kind constant, straight channel"}),
+      number(&C::reference, &ReferenceConfig::h,
+             {"reference.h", 0.03125, "(0, 0.25]", "cm",
+              "body-fitted mesh size along the leaflet (2h far away, graded towards the tip)"}),
   };
 }
 

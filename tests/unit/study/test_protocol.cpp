@@ -185,8 +185,8 @@ TEST(Resolve, EveryKeyPresent) {
   const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 4},     {"fluid", 6},   {"inlet", 12},
                                                        {"valve", 11},   {"coupling", 6}, {"surface", 2}, {"time", 6},
                                                        {"sections", 5}, {"output", 2},   {"limits", 2},
-                                                       {"uncertainty", 3}};
-  EXPECT_EQ(j.size(), 12u);
+                                                       {"uncertainty", 3}, {"reference", 2}};
+  EXPECT_EQ(j.size(), 13u);
   for (const auto& [section, n] : sizes) EXPECT_EQ(j.at(section).size(), n) << section;
   EXPECT_TRUE(j["sections"]["doppler_x"].is_null());
   EXPECT_EQ(j["valve"]["mode"], "free");
