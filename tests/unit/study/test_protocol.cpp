@@ -172,7 +172,7 @@ TEST(Resolve, EveryKeyPresent) {
   const json j = study::to_json(study::default_config());
   const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 4},     {"fluid", 6},   {"inlet", 12},
                                                        {"valve", 11},   {"coupling", 6}, {"time", 6},    {"sections", 5},
-                                                       {"output", 2},   {"limits", 1}};
+                                                       {"output", 2},   {"limits", 2}};
   EXPECT_EQ(j.size(), 10u);
   for (const auto& [section, n] : sizes) EXPECT_EQ(j.at(section).size(), n) << section;
   EXPECT_TRUE(j["sections"]["doppler_x"].is_null());
