@@ -16,16 +16,14 @@ for f in tests/unit/*/test_*.cpp; do
 done
 targets+=(test_study_contract)
 cmake --build build-asan -j "$(nproc)" --target study "${targets[@]}"
-# Each executable is one GoogleTest binary, run from its build folder as ctest would.
+# Each executable is one GoogleTest binary, run from its build folder as ctest would, as many
+# at once as there are cores; a failing one's log tail is printed.
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export OPENBLAS_NUM_THREADS=1
-failed=()
-for t in "${targets[@]}"; do
-  if ! (cd build-asan/tests && "./$t" --gtest_brief=1 > "../$t.log" 2>&1); then
-    failed+=("$t")
-    tail -40 "build-asan/$t.log"
-  fi
-done
-echo "sanitized tests: ${#targets[@]} executables, ${#failed[@]} failed ${failed[*]:-}"
-[ ${#failed[@]} -eq 0 ]
+rm -f build-asan/*.failed
+printf '%s\n' "${targets[@]}" | xargs -P "$(nproc)" -I{} sh -c \
+  'cd build-asan/tests && ./{} --gtest_brief=1 > ../{}.log 2>&1 || { touch ../{}.failed; tail -40 ../{}.log; }'
+failed=$(cd build-asan && ls *.failed 2>/dev/null | sed 's/.failed$//' | tr '\n' ' ')
+echo "sanitized tests: ${#targets[@]} executables, failed: ${failed:-none}"
+[ -z "$failed" ]
