@@ -24,6 +24,6 @@ export OPENBLAS_NUM_THREADS=1
 rm -f build-asan/*.failed
 printf '%s\n' "${targets[@]}" | xargs -P "$(nproc)" -I{} sh -c \
   'cd build-asan/tests && ./{} --gtest_brief=1 > ../{}.log 2>&1 || { touch ../{}.failed; tail -40 ../{}.log; }'
-failed=$(cd build-asan && ls *.failed 2>/dev/null | sed 's/.failed$//' | tr '\n' ' ')
+failed=$(cd build-asan && for f in *.failed; do [ -e "$f" ] && printf '%s ' "${f%.failed}"; done; true)
 echo "sanitized tests: ${#targets[@]} executables, failed: ${failed:-none}"
 [ -z "$failed" ]
