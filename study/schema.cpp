@@ -149,8 +149,8 @@ std::vector<Parameter> build_schema() {
               {"fluid.convection", true, "", "", "Navier–Stokes (true) or Stokes (false)", "false for time.mode steady"}),
       boolean(&C::fluid, &FluidConfig::supg, {"fluid.supg", true, "", "", "SUPG stabilisation of the convection"}),
       number(&C::fluid, &FluidConfig::pressure_stabilisation,
-             {"fluid.pressure_stabilisation", 0.01, "(0, inf)", "1",
-              "Brezzi–Pitkäranta α (P1/P1 needs it: without it the matrix is singular)"}),
+             {"fluid.pressure_stabilisation", 0.01, "[1e-6, inf)", "1",
+              "Brezzi–Pitkäranta α (P1/P1 needs it: without it the matrix is singular; 1e-300 is, for UMFPACK)"}),
       integer(&C::fluid, &FluidConfig::refactorisation_interval,
               {"fluid.refactorisation_interval", 10, "[1, inf)", "steps", "LU factorisation every k steps, GMRES on it in between"}),
       // inlet

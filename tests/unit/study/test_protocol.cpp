@@ -514,7 +514,7 @@ TEST(ProtocolErrors, MeshAndFluid) {
   EXPECT_ERROR(one_case({{"fluid", {{"rho", 0}}}}), "cases[0].fluid.rho = 0: must be positive");
   EXPECT_ERROR(one_case({{"fluid", {{"eta", -0.03}}}}), "cases[0].fluid.eta = -0.03: must be positive");
   EXPECT_ERROR(one_case({{"fluid", {{"pressure_stabilisation", -0.1}}}}),
-               "cases[0].fluid.pressure_stabilisation = -0.1: must be positive");
+               "cases[0].fluid.pressure_stabilisation = -0.1: must be at least 1e-06");
   EXPECT_ERROR(one_case({{"fluid", {{"refactorisation_interval", 0}}}}),
                "cases[0].fluid.refactorisation_interval = 0: must be at least 1");
 }

@@ -159,6 +159,9 @@ TEST(ReaderLimits, ACasesSizesAreBoundedBeforeItRuns) {
   EXPECT_EQ(r.path, "base.valve.length") << r.message;
   EXPECT_TRUE(contains(r.message, "must be at least two mesh cells")) << r.message;
   EXPECT_FALSE(refusal({{"mesh", {{"h", 0.0625}}}, {"valve", {{"length", 0.125}}}}).refused);
+  // Accepted, then a singular fluid matrix at setup (UMFPACK); 1e-8 still runs (measured).
+  r = refusal({{"fluid", {{"pressure_stabilisation", 1e-300}}}});
+  EXPECT_TRUE(contains(r.message, "base.fluid.pressure_stabilisation = 1e-300: must be at least 1e-06")) << r.message;
   r = refusal({{"limits", {{"memory_mb", -1}}}});
   EXPECT_EQ(r.path, "base.limits.memory_mb") << r.message;
 }
