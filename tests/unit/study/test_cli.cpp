@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace fs = std::filesystem;
@@ -101,4 +102,33 @@ TEST(StudyCli, ValuesTheEngineWouldRefuseAreRefusedBeforeAnythingRuns) {
   r = run(hinge.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("base.valve.hinge_y = 0.95: must equal the wall height"), std::string::npos) << r.output;
+}
+
+// `study report` on a folder whose cases are missing or stale (its own documented statuses)
+// writes the report with them marked, replaces the old index.html, and exits 1 (a case did not
+// complete), as the study itself would.
+TEST(StudyCli, AReportOverMissingAndStaleCasesIsWrittenWithThemMarked) {
+  const fs::path dir = fs::temp_directory_path() / ("avs_cli_report_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string protocol = std::string(AVS_TEST_DATA_DIR) + "/mpi_small.json";
+  ASSERT_EQ(run(protocol + " -q -o " + dir.string()).code, 0);
+  fs::remove_all(dir / "stokes_fixed_deg_45");  // missing
+  {
+    const fs::path status = dir / "stokes_fixed_deg_20" / "status.json";  // stale: another configuration
+    std::ifstream in(status);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const auto at = text.find("\"config_hash\"");
+    ASSERT_NE(at, std::string::npos);
+    text.insert(text.find('"', text.find(':', at)) + 1, "0");
+    std::ofstream(status) << text;
+  }
+  std::ofstream(dir / "report" / "index.html") << "old";
+  const Result r = run("report " + dir.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  std::ifstream in(dir / "report" / "index.html");
+  const std::string index((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(index, "old");
+  EXPECT_NE(index.find("stale"), std::string::npos);
+  EXPECT_NE(index.find("missing"), std::string::npos);
+  fs::remove_all(dir);
 }
