@@ -2,7 +2,8 @@
 # The unit tests, the contract tests and the study contract test built with AddressSanitizer +
 # UndefinedBehaviorSanitizer (clang, -O1, build-asan/) and run; any sanitizer report fails the
 # test that triggers it (-fno-sanitize-recover, ASan aborts). Left out: the report browser test
-# (it drives Chromium, a separate program that is not instrumented) and the verification tests
+# (it drives Chromium, a separate program that is not instrumented), the body-fitted reference
+# tests (test_bodyfitted, test_reference_hook: Gmsh is not instrumented) and the verification tests
 # (valve dynamics, convergence: minutes each at ASan speed), which scripts/test.sh runs unsanitized.
 # Time on the 2-core CI machine: docs/robustness.md.
 set -euo pipefail
@@ -12,6 +13,10 @@ targets=()
 for f in tests/unit/*/test_*.cpp; do
   name="$(basename "$f" .cpp)"
   [ "$name" = test_report_browser ] && continue
+  # The body-fitted reference: Gmsh's library is not instrumented, and its P2/P1 solves take
+  # minutes at ASan speed; scripts/test.sh runs both unsanitized.
+  [ "$name" = test_bodyfitted ] && continue
+  [ "$name" = test_reference_hook ] && continue
   targets+=("$name")
 done
 targets+=(test_study_contract)
