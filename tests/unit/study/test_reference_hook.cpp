@@ -26,6 +26,9 @@ json fixed_leaflet_protocol() {
 TEST(ReferenceHook, MapsTheCaseAndRefusesUnsteadyOrSinusCases) {
   json p = fixed_leaflet_protocol();
   p["base"]["reference"] = {{"body_fitted", true}, {"h", 0.0625}};
+  // The paper's method (no pressure jump), whose gap at h = 1/16 validation.md gives; the
+  // enriched default has a gap of its own (about -6 % in Q at this mesh).
+  p["base"]["surface"] = {{"pressure_jump", "none"}};
   const study::Protocol protocol = study::parse_protocol(p, "t");
   ASSERT_EQ(protocol.cases.size(), 4u);
   const auto b = study::to_body_fitted_case(protocol.cases[3].config);
@@ -56,6 +59,9 @@ TEST(ReferenceHook, StudyWritesReferenceJson) {
   p["name"] = "reference_hook";
   p["base"]["mesh"]["h"] = 0.0625;
   p["base"]["reference"] = {{"body_fitted", true}, {"h", 0.0625}};
+  // The paper's method (no pressure jump), whose gap at h = 1/16 validation.md gives; the
+  // enriched default has a gap of its own (about -6 % in Q at this mesh).
+  p["base"]["surface"] = {{"pressure_jump", "none"}};
   p["sweep"]["parameters"]["valve.fixed_deg"] = json::array({45});
   p.erase("checks");
   std::ofstream(dir / "p.json") << p.dump(2);
