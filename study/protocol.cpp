@@ -265,7 +265,9 @@ std::vector<std::pair<std::string, std::vector<std::string>>> grade_slices(const
   std::vector<std::pair<std::string, std::vector<std::string>>> out;
   for (std::size_t g = 0; g < keys.size(); ++g) {
     std::string label;
-    for (const auto& [path, value] : representatives[g]) {
+    for (const auto& leaf : representatives[g]) {
+      const std::string& path = leaf.first;
+      const json& value = leaf.second;
       const bool varies = std::any_of(representatives.begin(), representatives.end(),
                                       [&](const auto& r) { return r.at(path) != value; });
       if (varies) label += (label.empty() ? "" : ", ") + path + " = " + value.dump();
