@@ -431,8 +431,10 @@ double TaylorHood::reaction_moment(const Eigen::VectorXd& r, const std::vector<i
   return m;
 }
 
-Vec2 TaylorHood::traction_force(const Eigen::VectorXd& u, int tag) const {
-  Vec2 f = Vec2::Zero();
+// Visits the edge quadrature points of the edges tagged `tag`: (weight x edge length, the point,
+// the traction -sigma n the fluid exerts there). One loop for the force and the moment.
+template <class Visit>
+void TaylorHood::for_each_traction(const Eigen::VectorXd& u, int tag, Visit&& visit) const {
   for (const auto& ed : mesh_.edges) {
     if (ed.tag != tag) continue;
     const Element e = element(mesh_, ed.triangle);
@@ -455,41 +457,23 @@ Vec2 TaylorHood::traction_force(const Eigen::VectorXd& u, int tag) const {
       const Eigen::Matrix2d sigma =
           -p * Eigen::Matrix2d::Identity() + (problem_.symmetric ? Eigen::Matrix2d(problem_.eta * (du + du.transpose()))
                                                                  : Eigen::Matrix2d(problem_.eta * du));
-      f -= w * len * sigma * nrm;
+      visit(w * len, Vec2((1 - s) * xa + s * xb), Vec2(-sigma * nrm));
     }
   }
+}
+
+Vec2 TaylorHood::traction_force(const Eigen::VectorXd& u, int tag) const {
+  Vec2 f = Vec2::Zero();
+  for_each_traction(u, tag, [&](double wl, const Vec2&, const Vec2& t) { f += wl * t; });
   return f;
 }
 
 double TaylorHood::traction_moment(const Eigen::VectorXd& u, int tag, const Point& c) const {
   double m = 0;
-  for (const auto& ed : mesh_.edges) {
-    if (ed.tag != tag) continue;
-    const Element e = element(mesh_, ed.triangle);
-    const Point& xa = mesh_.nodes[ed.n[0]];
-    const Point& xb = mesh_.nodes[ed.n[1]];
-    const Vec2 nrm = outward_normal(xa, xb);
-    const double len = (xb - xa).norm();
-    for (const auto& [s, w] : kEdge) {
-      double l[3] = {0, 0, 0};
-      l[ed.local] = 1 - s;
-      l[(ed.local + 1) % 3] = s;
-      double n[6];
-      Vec2 g[6];
-      p2_basis(l, e.grad_l, n, g);
-      Eigen::Matrix2d du = Eigen::Matrix2d::Zero();
-      for (int a = 0; a < 6; ++a)
-        for (int cc = 0; cc < 2; ++cc) du.row(cc) += u[velocity_dof(e.nodes[a], cc)] * g[a].transpose();
-      double p = 0;
-      for (int k = 0; k < 3; ++k) p += l[k] * u[pressure_dof(e.vertices[k])];
-      const Eigen::Matrix2d sigma =
-          -p * Eigen::Matrix2d::Identity() + (problem_.symmetric ? Eigen::Matrix2d(problem_.eta * (du + du.transpose()))
-                                                                 : Eigen::Matrix2d(problem_.eta * du));
-      const Vec2 f = -sigma * nrm;
-      const Vec2 d = (1 - s) * xa + s * xb - c;
-      m += w * len * (d.x() * f.y() - d.y() * f.x());
-    }
-  }
+  for_each_traction(u, tag, [&](double wl, const Vec2& x, const Vec2& t) {
+    const Vec2 d = x - c;
+    m += wl * (d.x() * t.y() - d.y() * t.x());
+  });
   return m;
 }
 

@@ -102,6 +102,8 @@ class TaylorHood {
   std::vector<int> nodes_on(const std::vector<int>& tags) const;
 
  private:
+  template <class Visit>
+  void for_each_traction(const Eigen::VectorXd& u, int tag, Visit&& visit) const;
   const SlitMesh& mesh_;
   TaylorHoodProblem problem_;
   std::vector<char> dirichlet_;  // per dof
