@@ -2,11 +2,15 @@
 // the opening phase (steps 21..220, the leaflet moves at every step) the mean time of a
 // fluid-only step (tube without valve), an implicit FSI step (Aitken) and a geometry-explicit
 // FSI step, with the mean and max coupling iterations; then the same for constant relaxation.
-// Usage: fsi_step [n=32] [interval=10]   (refactorisation interval of the linear solver)
+// Each FSI variant with the bordered solve (default) and the monolithic one (augmented LU per step).
+// Usage: fsi_step [n=32] [interval=10] [all|bordered|monolithic|both] [cycle]   (refactorisation
+// interval of the linear solver; "all" adds constant relaxation, bordered/monolithic run only that
+// solve; "cycle" times steps 1..800, the whole first cycle with its rest phases on the stops)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "engine/fluid/pressure_pulse.hpp"
@@ -20,13 +24,17 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+int first_step = 21, last_step = 220;  // the opening phase; "cycle": 1..800, the whole first cycle
+
 struct Timing {
   double mean_ms = 0, mean_iterations = 0;
   int max_iterations = 0;
+  double krylov_per_solve = 0, factorisations = 0, column_solves_per_step = 0;
 };
 
 // kind: 0 fluid only, 1 implicit, 2 geometry-explicit; acceleration for kind 1.
-Timing run(const Mesh& mesh, int interval, int kind, CouplingParams::Acceleration acceleration, double mu) {
+Timing run(const Mesh& mesh, int interval, int kind, CouplingParams::Acceleration acceleration, double mu,
+           AugmentedSolve solve = AugmentedSolve::bordered) {
   ChannelBoundaryOptions bc;
   bc.inlet_pressure = PaperPulse{};
   FluidParams fp;
@@ -40,11 +48,14 @@ Timing run(const Mesh& mesh, int interval, int kind, CouplingParams::Acceleratio
   params.coupling.acceleration = acceleration;
   params.coupling.constant_relaxation = mu;
   params.coupling.max_iterations = 200;
+  params.augmented_solve = solve;
   FsiSolver fsi(fluid, leaflet, params);
   std::vector<double> times;
   Timing t;
   const double dt = 1e-3;
-  for (int n = 1; n <= 220; ++n) {
+  ConstrainedSolverCounts before;
+  for (int n = 1; n <= last_step; ++n) {
+    if (n == first_step && kind != 0) before = fsi.linear_solver_counts();
     const auto start = Clock::now();
     int iterations = 1;
     if (kind == 0)
@@ -52,9 +63,9 @@ Timing run(const Mesh& mesh, int interval, int kind, CouplingParams::Acceleratio
     else
       iterations = fsi.step(n * dt, dt).coupling_iterations;
     const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    if (n > 20) {
+    if (n >= first_step) {
       times.push_back(seconds);
-      t.mean_iterations += iterations / 200.0;
+      t.mean_iterations += iterations / double(last_step - first_step + 1);
       t.max_iterations = std::max(t.max_iterations, iterations);
     }
   }
@@ -62,6 +73,13 @@ Timing run(const Mesh& mesh, int interval, int kind, CouplingParams::Acceleratio
   double mean = 0;
   for (double s : times) mean += s / times.size();
   t.mean_ms = 1e3 * mean;
+  if (kind != 0) {
+    const ConstrainedSolverCounts& c = fsi.linear_solver_counts();
+    t.krylov_per_solve = double(c.krylov_iterations - before.krylov_iterations) /
+                         std::max(1L, c.krylov_solves - before.krylov_solves);
+    t.factorisations = double(c.factorisations - before.factorisations);
+    t.column_solves_per_step = double(c.column_solves - before.column_solves) / double(last_step - first_step + 1);
+  }
   return t;
 }
 
@@ -73,20 +91,30 @@ int main(int argc, char** argv) {
   ChannelMeshParams mp;
   mp.h = 1.0 / n;
   const Mesh mesh = make_half_channel(mp);
-  std::printf("h = 1/%d (%d vertices), refactorisation interval %d, steps 21..220 (opening phase), mean per step\n",
-              n, mesh.num_vertices(), interval);
-  std::printf("| variant | step [ms] | / fluid-only | mean iterations | max iterations |\n|---|---|---|---|---|\n");
+  if (argc > 4 && std::string(argv[4]) == "cycle") first_step = 1, last_step = 800;
+  std::printf("h = 1/%d (%d vertices), refactorisation interval %d, steps %d..%d, mean per step\n", n,
+              mesh.num_vertices(), interval, first_step, last_step);
+  std::printf("| variant | step [ms] | / fluid-only | mean iterations | max iterations | GMRES per solve | factorisations | column solves per step |\n|---|---|---|---|---|---|---|---|\n");
   const Timing fluid = run(mesh, interval, 0, CouplingParams::Acceleration::aitken, 0);
-  std::printf("| fluid only | %.2f | 1.00 | - | - |\n", fluid.mean_ms);
+  std::printf("| fluid only | %.2f | 1.00 | - | - | | | |\n", fluid.mean_ms);
   const Timing direct = run(mesh, 1, 0, CouplingParams::Acceleration::aitken, 0);
-  std::printf("| fluid only, fresh LU every step | %.2f | %.2f | - | - |\n", direct.mean_ms, direct.mean_ms / fluid.mean_ms);
+  std::printf("| fluid only, fresh LU every step | %.2f | %.2f | - | - | | | |\n", direct.mean_ms, direct.mean_ms / fluid.mean_ms);
   const auto row = [&](const char* name, const Timing& t) {
-    std::printf("| %s | %.2f | %.2f | %.2f | %d |\n", name, t.mean_ms, t.mean_ms / fluid.mean_ms, t.mean_iterations,
-                t.max_iterations);
+    std::printf("| %s | %.2f | %.2f | %.2f | %d | %.2f | %.0f | %.1f |\n", name, t.mean_ms, t.mean_ms / fluid.mean_ms,
+                t.mean_iterations, t.max_iterations, t.krylov_per_solve, t.factorisations, t.column_solves_per_step);
     std::fflush(stdout);
   };
-  row("geometry-explicit", run(mesh, interval, 2, CouplingParams::Acceleration::aitken, 0));
-  row("implicit, Aitken", run(mesh, interval, 1, CouplingParams::Acceleration::aitken, 0));
-  row("implicit, constant 1.0", run(mesh, interval, 1, CouplingParams::Acceleration::constant, 1.0));
+  const auto aitken = CouplingParams::Acceleration::aitken;
+  const std::string only = argc > 3 ? argv[3] : "";
+  const bool all = only == "all";
+  if (only != "monolithic") {
+    row("bordered, geometry-explicit", run(mesh, interval, 2, aitken, 0));
+    row("bordered, implicit, Aitken", run(mesh, interval, 1, aitken, 0));
+  }
+  if (only != "bordered") {
+    row("monolithic, geometry-explicit", run(mesh, interval, 2, aitken, 0, AugmentedSolve::monolithic));
+    row("monolithic, implicit, Aitken", run(mesh, interval, 1, aitken, 0, AugmentedSolve::monolithic));
+  }
+  if (all) row("bordered, implicit, constant 1.0", run(mesh, interval, 1, CouplingParams::Acceleration::constant, 1.0));
   return 0;
 }

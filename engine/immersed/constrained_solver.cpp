@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/common/errors.hpp"
 #include "engine/fem/dof_layout.hpp"
 #include "engine/fem/gmres.hpp"
 
@@ -16,7 +17,6 @@ void ConstrainedSolver::build(const FluidSolver& fluid, const SurfaceInterpolati
   const int m = 2 * k.size();
   const int first_multiplier = n + ne;
   fluid_size_ = n;
-  enriched_size_ = ne;
   static const std::vector<PressureEnrichment::Entry> none;
   const auto& b_block = enrichment ? enrichment->b() : none;
   const auto& c_block = enrichment ? enrichment->c() : none;
@@ -91,17 +91,30 @@ void ConstrainedSolver::build(const FluidSolver& fluid, const SurfaceInterpolati
   outer[n + ne + m] = position;
 }
 
-void ConstrainedSolver::prepare(const FluidSolver& fluid, const SurfaceInterpolation& k, bool refactorise,
+void ConstrainedSolver::prepare(const FluidSolver& fluid, const SurfaceInterpolation& k, Refactorise refactorise,
                                 const PressureEnrichment* enrichment) {
   build(fluid, k, enrichment);
+  fluid_matrix_ = &fluid.matrix();
   factorisation_is_current_ = false;
+  if (method_ == AugmentedSolve::bordered) {
+    if (refactorise == Refactorise::always || !border_.has_fluid_factorisation()) {
+      border_.factorise_fluid(fluid.matrix());
+      ++counts_.factorisations;
+    }
+    border_.set_border(augmented_);
+    return;
+  }
   static const std::vector<int> no_vertices;
   const auto& border = enrichment ? enrichment->cut().enriched_vertices : no_vertices;
-  if (refactorise || !lu_.factorised() || lu_.size() != augmented_.rows() || border != factorised_enriched_vertices_) {
+  prepared_points_ = k.points;
+  const bool moved = refactorise == Refactorise::if_moved && k.points != factorised_points_;
+  if (refactorise == Refactorise::always || moved || !lu_.factorised() || lu_.size() != augmented_.rows() ||
+      border != factorised_enriched_vertices_) {
     lu_.factorise(augmented_);
     ++counts_.factorisations;
     factorisation_is_current_ = true;
     factorised_enriched_vertices_ = border;
+    factorised_points_ = k.points;
   }
 }
 
@@ -113,6 +126,31 @@ Eigen::VectorXd ConstrainedSolver::rhs_of(const Eigen::VectorXd& fluid_rhs, cons
 }
 
 Eigen::VectorXd ConstrainedSolver::solve_augmented(const Eigen::VectorXd& rhs) {
+  return method_ == AugmentedSolve::bordered ? solve_bordered(rhs) : solve_monolithic(rhs);
+}
+
+Eigen::VectorXd ConstrainedSolver::solve_bordered(const Eigen::VectorXd& rhs) {
+  Eigen::VectorXd x;
+  const auto preconditioner = [this](const Eigen::VectorXd& v, Eigen::VectorXd& z) { border_.apply(v, z); };
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const KrylovResult r =
+        gmres(augmented_, rhs, x, preconditioner, params_.krylov_tolerance, params_.max_krylov_iterations);
+    ++counts_.krylov_solves;
+    counts_.krylov_iterations += r.iterations;
+    if (r.converged) return x;
+    if (attempt == 1)
+      throw LinearSolverError("bordered solve: GMRES on a fresh fluid factorisation left the relative residual " +
+                              std::to_string(r.relative_residual));
+    // The fluid block's factorisation is too old for this matrix: refresh it and the border.
+    ++counts_.krylov_fallbacks;
+    border_.factorise_fluid(*fluid_matrix_);
+    ++counts_.factorisations;
+    border_.set_border(augmented_);
+  }
+  return x;
+}
+
+Eigen::VectorXd ConstrainedSolver::solve_monolithic(const Eigen::VectorXd& rhs) {
   Eigen::VectorXd x;
   if (!factorisation_is_current_) {
     const KrylovResult r =
@@ -125,6 +163,7 @@ Eigen::VectorXd ConstrainedSolver::solve_augmented(const Eigen::VectorXd& rhs) {
     lu_.factorise(augmented_);
     ++counts_.factorisations;
     factorisation_is_current_ = true;
+    factorised_points_ = prepared_points_;
   }
   lu_.solve(rhs, x);
   refine(augmented_, rhs, x, [this](const Eigen::VectorXd& v, Eigen::VectorXd& z) { lu_.solve(v, z); },
@@ -156,7 +195,7 @@ ConstrainedSolution ConstrainedSolver::split(const FluidSolver& fluid, const Sur
 }
 
 ConstrainedSolution ConstrainedSolver::solve(const FluidSolver& fluid, const SurfaceInterpolation& k,
-                                             const Eigen::VectorXd& surface_velocity, bool refactorise,
+                                             const Eigen::VectorXd& surface_velocity, Refactorise refactorise,
                                              const PressureEnrichment* enrichment) {
   prepare(fluid, k, refactorise, enrichment);
   return split(fluid, k, solve_augmented(rhs_of(fluid.rhs(), surface_velocity)), enrichment);
@@ -164,12 +203,15 @@ ConstrainedSolution ConstrainedSolver::solve(const FluidSolver& fluid, const Sur
 
 void ConstrainedSolver::request_refactorisation() {
   lu_.reset();
+  border_.reset();
   factorised_enriched_vertices_.clear();
+  factorised_points_.clear();
   factorisation_is_current_ = false;
 }
 
 const ConstrainedSolverCounts& ConstrainedSolver::counts() const {
-  counts_.symbolic_analyses = lu_.symbolic_analyses();
+  counts_.symbolic_analyses = lu_.symbolic_analyses() + border_.symbolic_analyses();
+  counts_.column_solves = border_.counts().column_solves;
   return counts_;
 }
 

@@ -10,14 +10,17 @@
 // points; K~^T: K^T without the Dirichlet rows (their equations are replaced). The fluid receives
 // the force -λ_i at x_i, so λ_i is the load of the fluid on the surface (F = Λ, SPEC §2).
 //
-// Linear algebra (docs/numerics.md): the augmented matrix is factorised by UMFPACK when asked
-// (refactorise = true), when no factorisation exists, or when GMRES fails; otherwise GMRES
-// preconditioned with the last factorisation solves it. The surface moves by a fraction of a mesh
-// size per step and K depends continuously on the points, so a factorisation from an earlier
-// coupling iteration or step stays an excellent preconditioner.
+// Linear algebra (docs/numerics.md), two ways:
+// - bordered (default): GMRES on the augmented matrix, preconditioned by the fluid block's own
+//   factorisation (refactorised when asked) bordered with the Schur complement of (e, λ)
+//   (bordered_preconditioner.hpp). The surface's motion never refactorises the fluid block.
+// - monolithic: the augmented matrix is factorised by UMFPACK when asked (refactorise = true),
+//   when no factorisation exists, when the enriched unknowns changed, or when GMRES fails;
+//   otherwise GMRES preconditioned with the last factorisation solves it.
 #include <Eigen/Core>
 
 #include "engine/fem/umfpack_lu.hpp"
+#include "engine/immersed/bordered_preconditioner.hpp"
 #include "engine/fluid/fluid_solver.hpp"
 #include "engine/immersed/pressure_enrichment.hpp"
 #include "engine/immersed/surface_interpolation.hpp"
@@ -33,8 +36,17 @@ struct ConstrainedSolution {
   EnergyCorrection energy_correction; // what e adds to the fluid's budget (pass to accept)
 };
 
+enum class AugmentedSolve { bordered, monolithic };
+
+// When prepare() factorises: if_needed — only without a usable factorisation (none yet, another
+// size, other enriched unknowns); if_moved — also when the surface points differ from those of
+// the last factorisation (monolithic; the bordered solve never refactorises for motion);
+// always — the augmented matrix (monolithic) or the fluid block (bordered) afresh.
+enum class Refactorise { if_needed, if_moved, always };
+
 struct ConstrainedSolverCounts {
-  long factorisations = 0;
+  long factorisations = 0;      // of the augmented matrix (monolithic) or the fluid block (bordered)
+  long column_solves = 0;       // bordered: fluid solves for the Schur complement's columns
   long symbolic_analyses = 0;
   long krylov_solves = 0;
   long krylov_iterations = 0;
@@ -43,18 +55,19 @@ struct ConstrainedSolverCounts {
 
 class ConstrainedSolver {
  public:
-  explicit ConstrainedSolver(const LinearSolverParams& params = {}) : params_(params) {}
+  explicit ConstrainedSolver(const LinearSolverParams& params = {}, AugmentedSolve method = AugmentedSolve::monolithic)
+      : params_(params), method_(method) {}
 
   // Solves the augmented system for the fluid's current assembly.
   // enrichment: the pressure enrichment of this geometry and assembly, or nullptr (none).
   ConstrainedSolution solve(const FluidSolver& fluid, const SurfaceInterpolation& k,
-                            const Eigen::VectorXd& surface_velocity, bool refactorise,
+                            const Eigen::VectorXd& surface_velocity, Refactorise refactorise,
                             const PressureEnrichment* enrichment = nullptr);
 
   // The same in pieces, for several right-hand sides on one geometry: build the augmented matrix
-  // (and factorise it if asked or needed; always when the enriched unknowns changed), solve for
+  // (and factorise it as `refactorise` says), solve for
   // [b; 0; U_Σ] stacked (rhs_of), split the solution.
-  void prepare(const FluidSolver& fluid, const SurfaceInterpolation& k, bool refactorise,
+  void prepare(const FluidSolver& fluid, const SurfaceInterpolation& k, Refactorise refactorise,
                const PressureEnrichment* enrichment = nullptr);
   Eigen::VectorXd rhs_of(const Eigen::VectorXd& fluid_rhs, const Eigen::VectorXd& surface_velocity) const;
   Eigen::VectorXd solve_augmented(const Eigen::VectorXd& rhs);
@@ -68,10 +81,17 @@ class ConstrainedSolver {
 
  private:
   void build(const FluidSolver& fluid, const SurfaceInterpolation& k, const PressureEnrichment* enrichment);
+  Eigen::VectorXd solve_bordered(const Eigen::VectorXd& rhs);
+  Eigen::VectorXd solve_monolithic(const Eigen::VectorXd& rhs);
   LinearSolverParams params_;
+  AugmentedSolve method_;
+  BorderedPreconditioner border_;
+  const SparseMatrix* fluid_matrix_ = nullptr;  // of the last prepare (bordered fallback)
   SparseMatrix augmented_;
-  int fluid_size_ = 0, enriched_size_ = 0;
+  int fluid_size_ = 0;
   std::vector<int> factorised_enriched_vertices_;  // the border of the last factorisation
+  std::vector<Point> factorised_points_;           // and its surface points
+  std::vector<Point> prepared_points_;             // the surface points of the last prepare()
   UmfpackLu lu_;
   bool factorisation_is_current_ = false;
   mutable ConstrainedSolverCounts counts_;

@@ -10,7 +10,7 @@ namespace engine {
 
 FsiSolver::FsiSolver(FluidSolver& fluid, Structure& structure, const FsiParams& params)
     : fluid_(fluid), structure_(structure), params_(params), locator_(fluid.mesh()),
-      constrained_(fluid.params().linear_solver) {
+      constrained_(fluid.params().linear_solver, params.augmented_solve) {
   validate(params_.coupling);
   relaxation_ = make_relaxation(params_.coupling);
   sampling_ = sample_surface(structure_.surface(structure_.state()), params_.closed_surface, fluid_.mesh(), locator_,
@@ -45,7 +45,8 @@ StructureLoad FsiSolver::load_of(const SurfaceInterpolation& k, const Eigen::Vec
   return load;
 }
 
-FsiSolver::Evaluation FsiSolver::evaluate(const Eigen::VectorXd& omega, double t_new, double dt, bool refactorise) {
+FsiSolver::Evaluation FsiSolver::evaluate(const Eigen::VectorXd& omega, double t_new, double dt,
+                                          Refactorise refactorise) {
   Evaluation e;
   const StructureState kinematics = structure_.kinematic_state(omega, t_new, dt);
   e.interpolation = place_surface(kinematics);
@@ -69,11 +70,11 @@ void FsiSolver::accept(const Evaluation& e, double t_new) {
   report_.surface_power = e.fluid.constraint_power;
 }
 
-void FsiSolver::step_implicit(double t_new, double dt, bool refactorise) {
+void FsiSolver::step_implicit(double t_new, double dt, Refactorise refactorise) {
   Evaluation last;
   bool first = true;
   const auto response = [&](const Eigen::VectorXd& omega) {
-    last = evaluate(omega, t_new, dt, refactorise && first);
+    last = evaluate(omega, t_new, dt, first ? refactorise : Refactorise::if_needed);
     first = false;
     return last.trial.velocities;
   };
@@ -91,7 +92,7 @@ void FsiSolver::step_implicit(double t_new, double dt, bool refactorise) {
   accept(last, t_new);
 }
 
-void FsiSolver::step_geometry_explicit(double t_new, double dt, bool refactorise) {
+void FsiSolver::step_geometry_explicit(double t_new, double dt, Refactorise refactorise) {
   // Surface at the position extrapolated from ω^n, ω^{n-1}; the fluid is then affine in ω:
   // solution(ω) = s_0 + ω s_1 with s_0 for u_Σ = 0 and s_1 for the unit rotation's u_Σ (b = 0).
   const Eigen::VectorXd omega_n = structure_.state().velocities;
@@ -272,7 +273,10 @@ void FsiSolver::request_refactorisation() {
 }
 
 const FsiStepReport& FsiSolver::step(double t_new, double dt) {
-  const bool refactorise = params_.refactorise_every_step || fluid_.refactorises_at(fluid_.steps_taken() + 1);
+  const bool on_motion = params_.augmented_solve == AugmentedSolve::monolithic && params_.refactorise_every_step;
+  const Refactorise refactorise = fluid_.refactorises_at(fluid_.steps_taken() + 1) ? Refactorise::always
+                                  : on_motion                                       ? Refactorise::if_moved
+                                                                                    : Refactorise::if_needed;
   fluid_.assemble(t_new, dt);
   if (params_.scheme == CouplingScheme::implicit && structure_.responds_to_load())
     step_implicit(t_new, dt, refactorise);

@@ -26,10 +26,15 @@ struct FsiParams {
   double spacing_factor = 1.5;  // multiplier point spacing in local mesh sizes (SPEC §2)
   bool closed_surface = false;  // a closed polygon (obstacle) rather than an open leaflet
   Point moment_centre = Point(2.0, 1.0);  // the hinge C: moments are taken about it
-  // Factorise the augmented system at the first coupling iteration of every step (the later
-  // iterations solve by GMRES on it). false: only on the fluid's refactorisation steps — measured
-  // slower, the surface moves ~0.1 cell per step and a 10-step-old factorisation needs 13.5 GMRES
-  // iterations per solve instead of 2 (docs/performance.md).
+  // The augmented (u, p, e, λ) system: bordered on the fluid block's factorisation, which follows
+  // the fluid's refactorisation schedule (default), or factorised whole (constrained_solver.hpp).
+  AugmentedSolve augmented_solve = AugmentedSolve::monolithic;
+  // Monolithic only: factorise the augmented system at the first coupling iteration of every step
+  // in which the surface moved (the later iterations, and the steps at rest on a stop, solve by
+  // GMRES on the last factorisation; the fluid's refactorisation steps factorise anyway).
+  // false: only on the fluid's refactorisation steps — measured slower, the surface moves ~0.1
+  // cell per step and a 10-step-old factorisation needs 13.5 GMRES iterations per solve instead
+  // of 2 (docs/performance.md).
   bool refactorise_every_step = true;
   // The pressure across the surface: Heaviside enrichment of the cut triangles (default) or the
   // paper's continuous P1 pressure (PressureJump::none); rebuilt at every placement of the surface.
@@ -94,9 +99,9 @@ class FsiSolver {
   PressureEnrichment enrich(const StructureState& kinematics) const;
   Eigen::VectorXd surface_velocity(const StructureState& kinematics, const SurfaceInterpolation& k) const;
   StructureLoad load_of(const SurfaceInterpolation& k, const Eigen::VectorXd& multipliers) const;
-  Evaluation evaluate(const Eigen::VectorXd& omega, double t_new, double dt, bool refactorise);
-  void step_implicit(double t_new, double dt, bool refactorise);
-  void step_geometry_explicit(double t_new, double dt, bool refactorise);
+  Evaluation evaluate(const Eigen::VectorXd& omega, double t_new, double dt, Refactorise refactorise);
+  void step_implicit(double t_new, double dt, Refactorise refactorise);
+  void step_geometry_explicit(double t_new, double dt, Refactorise refactorise);
   void accept(const Evaluation& e, double t_new);
 
   FluidSolver& fluid_;

@@ -22,7 +22,7 @@ SteadyValveSolution solve_steady_valve(FluidSolver& fluid, const Structure& stru
   const PressureEnrichment enrichment(fluid, surface, params.closed_surface, params.enrichment);
   ConstrainedSolver constrained;
   const Eigen::VectorXd at_rest = Eigen::VectorXd::Zero(2 * s.interpolation.size());
-  const ConstrainedSolution solution = constrained.solve(fluid, s.interpolation, at_rest, true, &enrichment);
+  const ConstrainedSolution solution = constrained.solve(fluid, s.interpolation, at_rest, Refactorise::always, &enrichment);
   fluid.accept(solution.state, fluid.time(), solution.constraint_power, &solution.energy_correction);
   s.enriched_unknowns = enrichment.size();
   s.multipliers = solution.multipliers;

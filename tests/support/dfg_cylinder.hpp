@@ -58,7 +58,7 @@ inline DfgResult dfg_2d1(double h, double refinement, double spacing_factor = 1.
   for (int it = 1; it <= 100; ++it) {  // Picard on the convection
     solver.assemble_steady();
     enriched = PressureEnrichment(solver, circle, true, enrichment);
-    s = constrained.solve(solver, k, u_sigma, it % 10 == 1, &enriched);
+    s = constrained.solve(solver, k, u_sigma, it % 10 == 1 ? Refactorise::always : Refactorise::if_needed, &enriched);
     double change = 0, size = 0;
     for (int i = 0; i < s.state.size(); i += 3) {
       change = std::max(change, std::abs(s.state[i] - solver.state()[i]) + std::abs(s.state[i + 1] - solver.state()[i + 1]));

@@ -97,7 +97,7 @@ inline FixedLeafletResult fixed_leaflet_stokes(double h, double theta_deg, doubl
   r.enriched = enriched.size();
   ConstrainedSolver constrained;
   const Eigen::VectorXd u_sigma = Eigen::VectorXd::Zero(2 * k.size());
-  const ConstrainedSolution s = constrained.solve(solver, k, u_sigma, true, &enriched);
+  const ConstrainedSolution s = constrained.solve(solver, k, u_sigma, Refactorise::always, &enriched);
   const EnergyBudget& e = solver.accept(s.state, solver.time(), s.constraint_power, &s.energy_correction);
 
   for (int i = 0; i < k.size(); ++i) {

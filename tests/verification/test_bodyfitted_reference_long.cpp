@@ -5,7 +5,8 @@
 // h = 1/8 .. 1/128 (size along the leaflet; 2h far away). Richardson from the three finest levels;
 // the order must be confirmed by the next coarser triple (within 0.5) and the GCI uncertainty of the
 // finest level must be at most 0.2 % (asserted). Then the embedded method (P1/P1 Brezzi–Pitkäranta,
-// Dirac multipliers, tests/support/fixed_leaflet.hpp) at h = 1/16, 1/32, 1/64 against it.
+// Dirac multipliers, tests/support/fixed_leaflet.hpp) at h = 1/16, 1/32, 1/64 against it, with the
+// paper's continuous pressure and with the Heaviside-enriched one.
 //
 // Reproduce (about 6 minutes on one core): OPENBLAS_NUM_THREADS=1 build/tests/test_bodyfitted_reference_long
 #include <gtest/gtest.h>
@@ -98,17 +99,21 @@ TEST(BodyFittedReference, StokesLadderAndEmbeddedGap) {
 
 // The embedded method at h = 1/16, 1/32, 1/64 against the reference: one table.
 void embedded_against_reference() {
-  std::printf("| θ | h | Q | gap | M | gap | F_x | gap | leakage S/(p_in Q) |\n|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| θ | pressure | h | Q | gap | M | gap | F_x | gap | leakage S/(p_in Q) |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t a = 0; a < kAngles.size(); ++a) {
     const Reference& ref = g_reference[a];
-    std::printf("| %g° | reference | %.3f | | %.3f | | %.3f | | |\n", kAngles[a], ref.Q, ref.M, ref.F_x);
-    for (int n : {16, 32, 64}) {
-      const test_support::FixedLeafletResult e = test_support::fixed_leaflet_stokes(1.0 / n, kAngles[a]);
-      auto gap = [](double x, double r) { return 100.0 * (x - r) / std::abs(r); };
-      std::printf("| %g° | 1/%d | %.3f | %+.2f %% | %.3f | %+.2f %% | %.3f | %+.2f %% | %.2f %% |\n", kAngles[a], n,
-                  e.flow_rate, gap(e.flow_rate, ref.Q), e.moment, gap(e.moment, ref.M), e.force.x(),
-                  gap(e.force.x(), ref.F_x), 100 * e.stabilisation / (500.0 * e.flow_rate));
-    }
+    std::printf("| %g° | body-fitted | reference | %.3f | | %.3f | | %.3f | | |\n", kAngles[a], ref.Q, ref.M, ref.F_x);
+    for (const engine::PressureJump jump : {engine::PressureJump::none, engine::PressureJump::heaviside})
+      for (int n : {16, 32, 64}) {
+        const test_support::FixedLeafletResult e =
+            test_support::fixed_leaflet_stokes(1.0 / n, kAngles[a], 1.5, 500.0, engine::EnrichmentParams{jump});
+        auto gap = [](double x, double r) { return 100.0 * (x - r) / std::abs(r); };
+        std::printf("| %g° | %s | 1/%d | %.3f | %+.2f %% | %.3f | %+.2f %% | %.3f | %+.2f %% | %.2f %% |\n", kAngles[a],
+                    jump == engine::PressureJump::none ? "paper (P1)" : "enriched", n, e.flow_rate,
+                    gap(e.flow_rate, ref.Q), e.moment, gap(e.moment, ref.M), e.force.x(), gap(e.force.x(), ref.F_x),
+                    100 * e.stabilisation / (500.0 * e.flow_rate));
+        std::fflush(stdout);
+      }
   }
   std::fflush(stdout);
 }

@@ -41,7 +41,7 @@ Balance solve(double refinement) {
   const SurfaceInterpolation k = interpolate_at(place_points(circle, sample_surface(circle, true, mesh, locator)), mesh, locator);
   solver.assemble_steady();
   ConstrainedSolver constrained;
-  const ConstrainedSolution s = constrained.solve(solver, k, Eigen::VectorXd::Zero(2 * k.size()), true);
+  const ConstrainedSolution s = constrained.solve(solver, k, Eigen::VectorXd::Zero(2 * k.size()), Refactorise::always);
   const SurfaceLoad load = surface_load(k, s.multipliers, Point(0.2, 0.2));
 
   // The box: the mesh lines nearest to [0.1, 0.3] x [0.1, 0.3] (cells inside the refined region).

@@ -37,7 +37,7 @@ TEST(MomentumBalance, MultiplierForceEqualsTheTestedMomentumResidual) {
   ConstrainedSolution s;
   for (int it = 0; it < 2; ++it) {
     solver.assemble_steady();
-    s = constrained.solve(solver, k, Eigen::VectorXd::Zero(2 * k.size()), true);
+    s = constrained.solve(solver, k, Eigen::VectorXd::Zero(2 * k.size()), Refactorise::always);
     if (it == 0) solver.accept(s.state, 0.0, s.constraint_power);
   }
   // Residual of the fluid rows (A and b of the last assembly) at the converged (U, λ).

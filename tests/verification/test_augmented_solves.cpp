@@ -1,0 +1,146 @@
+// The two solves of the augmented (u, p, e, λ) system (engine/immersed/constrained_solver.hpp):
+// the bordered solve (GMRES on the fluid block's factorisation bordered by the Schur complement of
+// the surface unknowns) against the monolithic LU, on the enriched 45° leaflet at h = 1/16; and
+// the monolithic path's reuse of its factorisation while the leaflet rests on a stop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "engine/fluid/pressure_pulse.hpp"
+#include "engine/immersed/constrained_solver.hpp"
+#include "engine/immersed/embedded_surface.hpp"
+#include "engine/mesh/structured_mesher.hpp"
+#include "engine/run/channel_flow.hpp"
+#include "engine/run/fsi_solver.hpp"
+#include "engine/structure/rigid_leaflet.hpp"
+
+namespace {
+
+using namespace engine;
+
+ChannelMeshParams coarse_channel() {
+  ChannelMeshParams p;
+  p.h = 1.0 / 16;
+  return p;
+}
+
+std::vector<Point> leaflet_at(double theta_deg) {
+  const Point hinge(2.0, 1.0);
+  const double theta = theta_deg * std::numbers::pi / 180.0;
+  return {hinge, hinge + 0.8 * Point(std::cos(theta), -std::sin(theta))};
+}
+
+struct ValveSystem {
+  Mesh mesh;
+  PointLocator locator;
+  FluidSolver fluid;
+  SurfaceSampling sampling;
+  ValveSystem()
+      : mesh(make_half_channel(coarse_channel())), locator(mesh), fluid(mesh, FluidParams{}, [] {
+          ChannelBoundaryOptions bc;
+          bc.inlet_pressure = [](double) { return 500.0; };
+          return channel_boundaries(bc);
+        }()) {
+    sampling = sample_surface(leaflet_at(45.0), false, mesh, locator, 1.5);
+    // A flow to convect: the Stokes solution through the open channel, then one Oseen step.
+    fluid.set_velocity([](const Point& x) { return Vector2(30.0 * x.y() * (2.0 - x.y()), 0.0); }, 0.0);
+    fluid.assemble(1e-3, 1e-3);
+  }
+  SurfaceInterpolation at(double theta_deg) const {
+    return interpolate_at(place_points(leaflet_at(theta_deg), sampling), mesh, locator);
+  }
+};
+
+double relative_difference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return (a - b).lpNorm<Eigen::Infinity>() / std::max(a.lpNorm<Eigen::Infinity>(), 1e-300);
+}
+
+// The preconditioner is the exact inverse of [A_f B; C D]: with the fluid block just factorised
+// GMRES stops after one or two iterations, and both solves meet the same residual tolerance
+// (1e-12 relative), so they agree to the system's conditioning times that (1e-8 allowed).
+TEST(AugmentedSolves, BorderedMatchesMonolithicOnAnEnrichedLeaflet) {
+  ValveSystem s;
+  const SurfaceInterpolation k = s.at(45.0);
+  const PressureEnrichment enriched(s.fluid, leaflet_at(45.0), false, EnrichmentParams{});
+  ASSERT_GT(enriched.size(), 0);
+  const Eigen::VectorXd u_sigma = Eigen::VectorXd::Zero(2 * k.size());
+  ConstrainedSolver monolithic(s.fluid.params().linear_solver, AugmentedSolve::monolithic);
+  ConstrainedSolver bordered(s.fluid.params().linear_solver, AugmentedSolve::bordered);
+  const ConstrainedSolution a = monolithic.solve(s.fluid, k, u_sigma, Refactorise::always, &enriched);
+  const ConstrainedSolution b = bordered.solve(s.fluid, k, u_sigma, Refactorise::always, &enriched);
+  EXPECT_LT(relative_difference(a.state, b.state), 1e-8);
+  EXPECT_LT(relative_difference(a.multipliers, b.multipliers), 1e-8);
+  EXPECT_LT(relative_difference(a.enriched_pressure, b.enriched_pressure), 1e-8);
+  EXPECT_LE(bordered.counts().krylov_iterations, 2);
+  EXPECT_EQ(bordered.counts().factorisations, 1);
+}
+
+// The surface moves (45° -> 60°: other cut triangles, other enriched unknowns): the bordered solve
+// keeps the fluid block's factorisation, solves only the new columns, and still agrees.
+TEST(AugmentedSolves, BorderedFollowsAMovedSurfaceWithoutRefactorising) {
+  ValveSystem s;
+  ConstrainedSolver bordered(s.fluid.params().linear_solver, AugmentedSolve::bordered);
+  ConstrainedSolver monolithic(s.fluid.params().linear_solver, AugmentedSolve::monolithic);
+  for (const double theta : {45.0, 60.0}) {
+    const SurfaceInterpolation k = s.at(theta);
+    const PressureEnrichment enriched(s.fluid, leaflet_at(theta), false, EnrichmentParams{});
+    const Eigen::VectorXd u_sigma = Eigen::VectorXd::Constant(2 * k.size(), 0.5);
+    const ConstrainedSolution a = monolithic.solve(s.fluid, k, u_sigma, Refactorise::always, &enriched);
+    const long columns_before = bordered.counts().column_solves;
+    const ConstrainedSolution b = bordered.solve(s.fluid, k, u_sigma, Refactorise::if_needed, &enriched);
+    EXPECT_LT(relative_difference(a.state, b.state), 1e-8) << theta;
+    EXPECT_LT(relative_difference(a.multipliers, b.multipliers), 1e-8) << theta;
+    if (theta == 60.0) {
+      EXPECT_GT(bordered.counts().column_solves, columns_before);  // the rows the surface reached
+    }
+  }
+  EXPECT_EQ(bordered.counts().factorisations, 1);
+}
+
+// Whole FSI steps: the bordered and the monolithic solves give the same motion (GMRES tolerance
+// 1e-12 on each solve; the coupling tolerance is far coarser, so 1e-7 degree is room enough while
+// a wrong border would move the leaflet by degrees). The monolithic path factorises only in the
+// steps where the leaflet moved and on the fluid's schedule: once it has rested a whole step on
+// the 45° stop (the step that reached the stop factorised at the first coupling iterate, before
+// the clamp), it reuses the factorisation.
+TEST(AugmentedSolves, FsiStepsAgreeAndRestingStepsReuseTheFactorisation) {
+  const Mesh mesh = make_half_channel(coarse_channel());
+  auto run = [&](AugmentedSolve solve, std::vector<double>& theta, long& factorisations_at_rest, int& rest_steps) {
+    ChannelBoundaryOptions bc;
+    bc.inlet_pressure = PaperPulse{};
+    FluidSolver fluid(mesh, FluidParams{}, channel_boundaries(bc));
+    RigidLeafletParams lp;
+    lp.block_deg = 45;
+    RigidLeaflet leaflet(lp);
+    FsiParams fp;
+    fp.augmented_solve = solve;
+    FsiSolver fsi(fluid, leaflet, fp);
+    bool rested = false;  // the previous step began and ended at rest
+    for (int n = 1; n <= 300; ++n) {
+      const bool at_rest = n > 1 && leaflet.state().velocities[0] == 0.0;
+      const long before = fsi.linear_solver_counts().factorisations;
+      fsi.step(n * 1e-3, 1e-3);
+      const bool rests = at_rest && leaflet.state().velocities[0] == 0.0;
+      if (rests && rested && !fluid.refactorises_at(n)) {
+        ++rest_steps;
+        factorisations_at_rest += fsi.linear_solver_counts().factorisations - before;
+      }
+      rested = rests;
+      theta.push_back(leaflet.state().positions[0] * 180.0 / std::numbers::pi);
+    }
+  };
+  std::vector<double> bordered, monolithic;
+  long rest_factorisations = 0, ignored = 0;
+  int rest_steps = 0, ignored_steps = 0;
+  run(AugmentedSolve::monolithic, monolithic, rest_factorisations, rest_steps);
+  run(AugmentedSolve::bordered, bordered, ignored, ignored_steps);
+  double worst = 0;
+  for (std::size_t i = 0; i < bordered.size(); ++i) worst = std::max(worst, std::abs(bordered[i] - monolithic[i]));
+  EXPECT_LT(worst, 1e-7);
+  EXPECT_NEAR(monolithic.back(), 45.0, 1e-9);  // the run reaches the stop and rests there
+  EXPECT_GT(rest_steps, 50);
+  EXPECT_EQ(rest_factorisations, 0);
+}
+
+}  // namespace
