@@ -19,7 +19,7 @@ const std::array<Field<S>, 33> kSeries{{
     {"contact", "1", &S::contact, "0 free, 1 at the opening stop, 2 at the closing stop"},
     {"Q_in", "cm^2/s", &S::Q_in, "flow rate in through the inlet"},
     {"Q_out", "cm^2/s", &S::Q_out, "flow rate out through the outlet"},
-    {"Q_valve", "cm^2/s", &S::Q_valve, "flow rate through the section at the hinge"},
+    {"Q_valve", "cm^2/s", &S::Q_valve, "flow rate through the valve section (one mesh size upstream of the hinge)"},
     {"E_k", "erg/cm", &S::E_k, "fluid kinetic energy"},
     {"E_s", "erg/cm", &S::E_s, "structure kinetic energy"},
     {"dEk_dt", power, &S::dEk_dt, "rate of the fluid kinetic energy"},

@@ -20,6 +20,7 @@ struct PhaseSeconds {
   double assembly = 0;       // matrices and right-hand sides
   double factorisation = 0;  // LU factorisations
   double solve = 0;          // direct and Krylov solves
+  double placement = 0;      // the embedded surface: points, interpolation, enrichment
   double coupling = 0;       // the whole coupled step (fluid + structure + coupling iterations)
 };
 
@@ -33,7 +34,7 @@ struct StepRecord {
   double tip_y = kNoValue;             // tip ordinate [cm]
   int contact = 0;                     // 0 free, 1 at the opening stop, 2 at the closing stop
   double Q_in = 0, Q_out = 0;          // flow rates in through the inlet, out through the outlet [cm^2/s]
-  double Q_valve = kNoValue;           // flow rate through the section at the hinge [cm^2/s]
+  double Q_valve = kNoValue;           // flow rate through the section one mesh size upstream of the hinge [cm^2/s]
   double E_k = 0, E_s = 0;             // kinetic energy of fluid and structure [erg/cm]
   double dEk_dt = 0, dEs_dt = 0;       // their rates [erg/(s cm)]
   double P_in = 0, P_out = 0;          // mechanical power in through the inlet, out through the outlet

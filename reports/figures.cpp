@@ -489,8 +489,8 @@ std::vector<Image> case_series(const CaseData& c, ImageSink& sink) {
   };
   plot("theta", "Leaflet angle θ(t)", "θ [deg]", {{&StepRecord::theta, "θ"}},
        "Leaflet angle (series.csv theta): 90° closed, the opening stop at θ_block.");
-  plot("flow", "Flow rates", "Q [cm²/s]", {{&StepRecord::Q_in, "Q_in (inlet)"}, {&StepRecord::Q_valve, "Q_valve (hinge section)"}, {&StepRecord::Q_out, "Q_out (outlet)"}},
-       "Flow rates of the half channel through the inlet, the hinge section and the outlet (series.csv).");
+  plot("flow", "Flow rates", "Q [cm²/s]", {{&StepRecord::Q_in, "Q_in (inlet)"}, {&StepRecord::Q_valve, "Q_valve (valve section)"}, {&StepRecord::Q_out, "Q_out (outlet)"}},
+       "Flow rates of the half channel through the inlet, the valve section (one mesh size upstream of the hinge) and the outlet (series.csv).");
   plot("power", "Energy rates", "power [erg/(s·cm)]",
        {{&StepRecord::P_in, "P_in"}, {&StepRecord::P_out, "P_out"}, {&StepRecord::P_visc, "P_visc"},
         {&StepRecord::P_valve, "P_valve"}, {&StepRecord::D_pstab, "D_pstab"}, {&StepRecord::D_time, "D_time"}},

@@ -35,9 +35,16 @@ using Clock = std::chrono::steady_clock;
 const char* const kCaseFiles[] = {"case.json", "status.json", "sections.csv", "axis.csv", "profiles.csv",
                                   "series.csv", "indices.json", "fields.pvd"};
 
-json status_json(const CaseJob& job, CaseStatus status, const std::string& reason, double runtime, long steps) {
-  return {{"schema_version", 1}, {"status", name(status)}, {"reason", reason}, {"runtime_s", runtime},
-          {"steps", steps},      {"config_hash", case_hash(job.spec.resolved)}, {"code_version", code_version()}};
+json status_json(const CaseJob& job, CaseStatus status, const std::string& reason, double runtime, long steps,
+                 const contract::PhaseSeconds* phases = nullptr) {
+  json j{{"schema_version", 1}, {"status", name(status)}, {"reason", reason}, {"runtime_s", runtime},
+         {"steps", steps},      {"config_hash", case_hash(job.spec.resolved)}, {"code_version", code_version()}};
+  // Where the time went, over the steps this process ran (a resumed case: since its restart).
+  if (phases)
+    j["phase_s"] = {{"assembly", phases->assembly},   {"factorisation", phases->factorisation},
+                    {"solve", phases->solve},         {"placement", phases->placement},
+                    {"steps", phases->coupling}};
+  return j;
 }
 
 std::optional<json> read_status(const fs::path& folder) {
@@ -68,6 +75,12 @@ class Watch final : public engine::Observer {
     start_ = Clock::now();
   }
   void on_step(const engine::StepView& step) override {
+    const contract::PhaseSeconds& s = step.record.seconds;
+    phases_.assembly += s.assembly;
+    phases_.factorisation += s.factorisation;
+    phases_.solve += s.solve;
+    phases_.placement += s.placement;
+    phases_.coupling += s.coupling;
     const long n = step.record.step;
     const double time = step.record.t;
     const double elapsed = seconds();
@@ -86,6 +99,7 @@ class Watch final : public engine::Observer {
     previous_ = state[0];
   }
   double runtime() const { return previous_ + seconds(); }
+  const contract::PhaseSeconds& phases() const { return phases_; }
 
  private:
   double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
@@ -96,6 +110,7 @@ class Watch final : public engine::Observer {
   double previous_ = 0.0;
   Clock::time_point start_ = Clock::now();
   double next_ = 0.0;
+  contract::PhaseSeconds phases_;  // summed over the steps of this process
 };
 
 // The steps of the last cycle: from t_end - T (inclusive) to the end (steady: both records);
@@ -109,7 +124,8 @@ long first_recorded_step(const CaseConfig& config) {
 }
 
 // Runs the case's computation into its folder; returns the steps done.
-long compute(const CaseJob& job, const ProgressSink& progress, bool resume, double& runtime) {
+long compute(const CaseJob& job, const ProgressSink& progress, bool resume, double& runtime,
+             contract::PhaseSeconds& phases) {
   const CaseConfig& config = job.spec.config;
   const engine::CaseInput input = to_case_input(config, job.folder);
   const long cycle_steps = config.time.periodicity > 0 ? std::lround(inlet_period(config) / config.time.dt) : 0;
@@ -122,6 +138,7 @@ long compute(const CaseJob& job, const ProgressSink& progress, bool resume, doub
   try {
     const engine::RunSummary summary = engine::run(input, {&sections, &cycles, &watch}, checkpoint);
     runtime = watch.runtime();
+    phases = watch.phases();
     return summary.last_step;
   } catch (const engine::InvalidInput& e) {
     runtime = watch.runtime();
@@ -194,6 +211,7 @@ CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress) {
                          status->value("code_version", "") == code_version() &&
                          fs::exists(job.folder / "checkpoint.bin") && job.spec.config.time.mode == TimeMode::transient;
   double runtime = 0;
+  contract::PhaseSeconds phases;
   try {
     if (!resumable) {
       clear_case_folder(job.folder);
@@ -208,7 +226,7 @@ CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress) {
     outcome.resumed = resumable;
     if (job.spec.config.valve.mode == ValveMode::none)
       throw std::runtime_error("valve.mode = \"none\": the study runner computes the indices of valve cases only");
-    outcome.steps = compute(job, progress, resumable, runtime);
+    outcome.steps = compute(job, progress, resumable, runtime, phases);
     const contract::CsvTable sections = contract::read_csv(job.folder / "sections.csv");
     const contract::CsvTable series = contract::read_csv(job.folder / "series.csv");
     const CaseConfig& config = job.spec.config;
@@ -230,7 +248,8 @@ CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress) {
     if (config.reference.body_fitted) write_reference(job.folder, config, series);
     fs::remove(job.folder / "checkpoint.bin");
     outcome.runtime_s = runtime;
-    write_json_atomically(job.folder / "status.json", status_json(job, CaseStatus::complete, "", runtime, outcome.steps));
+    write_json_atomically(job.folder / "status.json",
+                          status_json(job, CaseStatus::complete, "", runtime, outcome.steps, &phases));
     outcome.complete = true;  // only once its status says so
   } catch (const std::bad_alloc&) {
     const int limit = job.spec.config.limits.memory_mb;

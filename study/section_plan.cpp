@@ -39,13 +39,16 @@ SectionPlan plan_sections(const CaseConfig& config) {
   // Clipped to the open domain: a section on the inlet or outlet boundary is still inside the
   // mesh, but keep a small margin so that shifted sections stay distinct.
   const auto clip = [length](double x) { return std::clamp(x, 0.0, length); };
+  // The valve section one mesh size upstream of the hinge, off the leaflet even when it is closed
+  // at 90° (the engine's Q_valve, engine/run/case_model.cpp).
+  const double valve_x = clip(v.hinge_x - config.mesh.h);
   std::vector<double> xs{snap(s.ventricle_x),
                          snap(clip(s.ventricle_x - plan.shift)),
                          snap(clip(s.ventricle_x + plan.shift)),
                          snap(s.aorta_x),
                          snap(clip(s.aorta_x - plan.shift)),
                          snap(clip(s.aorta_x + plan.shift)),
-                         snap(v.hinge_x)};
+                         snap(valve_x)};
   if (s.doppler_x) xs.push_back(snap(*s.doppler_x));
   std::vector<double> candidates;
   for (int k = 0;; ++k) {
@@ -63,7 +66,7 @@ SectionPlan plan_sections(const CaseConfig& config) {
   plan.aorta = find_section(plan, snap(s.aorta_x));
   plan.aorta_minus = find_section(plan, snap(clip(s.aorta_x - plan.shift)));
   plan.aorta_plus = find_section(plan, snap(clip(s.aorta_x + plan.shift)));
-  plan.valve = find_section(plan, snap(v.hinge_x));
+  plan.valve = find_section(plan, snap(valve_x));
   if (s.doppler_x) plan.doppler = find_section(plan, snap(*s.doppler_x));
   for (double x : candidates) plan.candidates.push_back(find_section(plan, x));
   return plan;

@@ -8,14 +8,11 @@
 
 #include "engine/bodyfitted/taylor_hood.hpp"
 #include "engine/common/errors.hpp"
+#include "engine/common/stopwatch.hpp"
 
 namespace engine::bodyfitted {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 TaylorHoodProblem channel_problem(const SlitMesh& mesh, const BodyFittedCase& c, double p_in) {
   TaylorHoodProblem pb;

@@ -7,16 +7,13 @@
 
 #include "engine/common/errors.hpp"
 #include "engine/fem/gmres.hpp"
+#include "engine/common/stopwatch.hpp"
 #include "engine/fluid/boundary_quadrature.hpp"
 
 namespace engine {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // Which velocity component is normal to a straight, axis-aligned boundary (0: x, 1: y).
 int normal_component(const Mesh& mesh, int tag, const std::string& name) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "engine/common/errors.hpp"
+#include "engine/common/stopwatch.hpp"
 #include "engine/fem/dof_layout.hpp"
 #include "engine/fem/gmres.hpp"
 
@@ -95,6 +96,12 @@ void ConstrainedSolver::prepare(const FluidSolver& fluid, const SurfaceInterpola
                                 const PressureEnrichment* enrichment) {
   build(fluid, k, enrichment);
   fluid_matrix_ = &fluid.matrix();
+  const auto start = Clock::now();
+  struct AddTime {  // the factorisation share of prepare(), whichever branch returns
+    double& total;
+    Clock::time_point start;
+    ~AddTime() { total += seconds_since(start); }
+  } add_time{counts_.factorisation_seconds, start};
   factorisation_is_current_ = false;
   if (method_ == AugmentedSolve::bordered) {
     if (refactorise == Refactorise::always || !border_.has_fluid_factorisation()) {
@@ -126,7 +133,10 @@ Eigen::VectorXd ConstrainedSolver::rhs_of(const Eigen::VectorXd& fluid_rhs, cons
 }
 
 Eigen::VectorXd ConstrainedSolver::solve_augmented(const Eigen::VectorXd& rhs) {
-  return method_ == AugmentedSolve::bordered ? solve_bordered(rhs) : solve_monolithic(rhs);
+  const auto start = Clock::now();
+  Eigen::VectorXd x = method_ == AugmentedSolve::bordered ? solve_bordered(rhs) : solve_monolithic(rhs);
+  counts_.solve_seconds += seconds_since(start);  // a fallback's factorisation included
+  return x;
 }
 
 Eigen::VectorXd ConstrainedSolver::solve_bordered(const Eigen::VectorXd& rhs) {

@@ -51,6 +51,8 @@ struct ConstrainedSolverCounts {
   long krylov_solves = 0;
   long krylov_iterations = 0;
   long krylov_fallbacks = 0;
+  double factorisation_seconds = 0;  // factorisations (bordered: with the Schur complements)
+  double solve_seconds = 0;          // direct, refined and Krylov solves
 };
 
 class ConstrainedSolver {

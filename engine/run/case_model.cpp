@@ -1,17 +1,12 @@
 #include "engine/run/case_model.hpp"
 
-#include <chrono>
-
 #include "engine/common/errors.hpp"
+#include "engine/common/stopwatch.hpp"
 #include "engine/run/valve_geometry.hpp"
 
 namespace engine {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 FsiParams coupling_about_the_hinge(const CaseInput& input) {
   FsiParams p = input.coupling;
@@ -81,7 +76,10 @@ StepRecord CaseModel::record(long n, double t) {
     r.omega = RigidLeaflet::omega(s);
     r.tip_y = leaflet_->tip(s).y();
     r.contact = static_cast<int>(RigidLeaflet::contact(s));
-    r.Q_valve = probe_.integrate_section(fluid_->state(), leaflet_->params().hinge.x()).flow_rate;
+    // One mesh size upstream of the hinge: the section x = hinge runs along a closed (90°) leaflet,
+    // where the discrete velocity flux misses the flow the pressure carries through it
+    // (docs/validation.md, "The study's 90° flow rate at x = hinge").
+    r.Q_valve = probe_.integrate_section(fluid_->state(), valve_section_x()).flow_rate;
     r.E_s = leaflet_->kinetic_energy(s);
     r.dEs_dt = dt > 0 ? (r.E_s - previous_structure_energy_) / dt : 0.0;
     r.D_struct = s.dissipation;
@@ -101,14 +99,30 @@ StepRecord CaseModel::record(long n, double t) {
       r.multiplier_condition = steady_->multiplier_conditioning;
     }
   }
-  const PhaseTimes& p = fluid_->phase_times();
+  const contract::PhaseSeconds p = phase_totals();
   r.seconds.assembly = p.assembly - phase_mark_.assembly;
   r.seconds.factorisation = p.factorisation - phase_mark_.factorisation;
   r.seconds.solve = p.solve - phase_mark_.solve;
+  r.seconds.placement = p.placement - phase_mark_.placement;
   r.seconds.coupling = step_seconds_;
   phase_mark_ = p;
   step_seconds_ = 0;
   return r;
+}
+
+contract::PhaseSeconds CaseModel::phase_totals() const {
+  const PhaseTimes& f = fluid_->phase_times();
+  contract::PhaseSeconds p;
+  p.assembly = f.assembly;
+  p.factorisation = f.factorisation;
+  p.solve = f.solve;
+  if (fsi_) {
+    const ConstrainedSolverCounts& c = fsi_->linear_solver_counts();
+    p.factorisation += c.factorisation_seconds;
+    p.solve += c.solve_seconds;
+    p.placement = fsi_->placement_seconds();
+  }
+  return p;
 }
 
 std::optional<SurfaceView> CaseModel::surface() const {

@@ -57,8 +57,10 @@ class CaseModel {
   std::unique_ptr<FsiSolver> fsi_;                 // transient runs with a structure
   std::optional<SteadyValveSolution> steady_;      // steady runs with a structure
   FieldProbe probe_;                               // the flow rate through the valve section
+  double valve_section_x() const { return leaflet_->params().hinge.x() - input_.mesh.h; }
   double previous_structure_energy_ = 0;           // E_s of the last record (its rate)
-  PhaseTimes phase_mark_;                          // the fluid's phase times at the last record
+  contract::PhaseSeconds phase_totals() const;     // since the start, over fluid and coupling
+  contract::PhaseSeconds phase_mark_;              // phase_totals() at the last record
   double step_seconds_ = 0;                        // wall time of the last step or solve
 };
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "engine/common/errors.hpp"
+#include "engine/common/stopwatch.hpp"
 
 namespace engine {
 
@@ -21,14 +22,19 @@ FsiSolver::FsiSolver(FluidSolver& fluid, Structure& structure, const FsiParams& 
 }
 
 SurfaceInterpolation FsiSolver::place_surface(const StructureState& kinematics) {
+  const auto start = Clock::now();
   // Every rebuild is checked: garbage forces from a singular multiplier block must stop the run.
   SurfaceInterpolation k = interpolate_at(place_points(structure_.surface(kinematics), sampling_), fluid_.mesh(), locator_);
   report_.multiplier_conditioning = check_multiplier_conditioning(k, fluid_.is_dirichlet());
+  placement_seconds_ += seconds_since(start);
   return k;
 }
 
-PressureEnrichment FsiSolver::enrich(const StructureState& kinematics) const {
-  return PressureEnrichment(fluid_, structure_.surface(kinematics), params_.closed_surface, params_.enrichment);
+PressureEnrichment FsiSolver::enrich(const StructureState& kinematics) {
+  const auto start = Clock::now();
+  PressureEnrichment e(fluid_, structure_.surface(kinematics), params_.closed_surface, params_.enrichment);
+  placement_seconds_ += seconds_since(start);
+  return e;
 }
 
 Eigen::VectorXd FsiSolver::surface_velocity(const StructureState& kinematics, const SurfaceInterpolation& k) const {

@@ -66,6 +66,8 @@ class FsiSolver {
   const SurfaceInterpolation& interpolation() const { return interpolation_; }
   const Eigen::VectorXd& multipliers() const { return multipliers_; }
   const ConstrainedSolverCounts& linear_solver_counts() const { return constrained_.counts(); }
+  // Wall time spent placing the surface (points, interpolation, conditioning, enrichment) [s].
+  double placement_seconds() const { return placement_seconds_; }
   const FluidSolver& fluid() const { return fluid_; }
   const Structure& structure() const { return structure_; }
   const FsiParams& params() const { return params_; }
@@ -96,7 +98,7 @@ class FsiSolver {
     StructureLoad load;
   };
   SurfaceInterpolation place_surface(const StructureState& kinematics);
-  PressureEnrichment enrich(const StructureState& kinematics) const;
+  PressureEnrichment enrich(const StructureState& kinematics);
   Eigen::VectorXd surface_velocity(const StructureState& kinematics, const SurfaceInterpolation& k) const;
   StructureLoad load_of(const SurfaceInterpolation& k, const Eigen::VectorXd& multipliers) const;
   Evaluation evaluate(const Eigen::VectorXd& omega, double t_new, double dt, Refactorise refactorise);
@@ -115,6 +117,7 @@ class FsiSolver {
   Eigen::VectorXd multipliers_;
   Eigen::VectorXd previous_velocities_;  // ω^{n-1}, for the explicit extrapolation
   FsiStepReport report_;
+  double placement_seconds_ = 0;
 };
 
 }  // namespace engine

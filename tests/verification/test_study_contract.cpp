@@ -138,6 +138,19 @@ TEST_F(StudyContract, EveryCaseFileReadsBackAsDocumented) {
     const json status = read_json_file(folder / "status.json");
     EXPECT_EQ(status.at("status"), "complete");
     EXPECT_GT(status.at("runtime_s").get<double>(), 0.0);
+    // Where the time went: the phases are parts of the steps' time, which is part of the runtime.
+    const json& phase = status.at("phase_s");
+    const double steps = phase.at("steps").get<double>();
+    EXPECT_GT(steps, 0.0);
+    EXPECT_LE(steps, status.at("runtime_s").get<double>());
+    double parts = 0;
+    for (const char* k : {"assembly", "factorisation", "solve", "placement"}) {
+      EXPECT_GE(phase.at(k).get<double>(), 0.0) << k;
+      parts += phase.at(k).get<double>();
+    }
+    // a transient step's solves are timed; a steady valve case's single solve is only in "steps"
+    if (spec.config.time.mode == TimeMode::transient) EXPECT_GT(phase.at("solve").get<double>(), 0.0);
+    EXPECT_LE(parts, steps * 1.001 + 1e-3);  // timer granularity
     EXPECT_FALSE(fs::exists(folder / "checkpoint.bin"));  // removed once complete
 
     const contract::CsvTable series = contract::read_csv(folder / "series.csv");
