@@ -1,15 +1,13 @@
-// The two solves of the augmented (u, p, e, λ) system (engine/immersed/constrained_solver.hpp):
-// the bordered solve (GMRES on the fluid block's factorisation bordered by the Schur complement of
-// the surface unknowns) against the monolithic LU, on the enriched 45° leaflet at h = 1/16; and
-// the monolithic path's reuse of its factorisation while the leaflet rests on a stop.
+// Whole FSI steps with the two solves of the augmented (u, p, e, λ) system
+// (engine/immersed/constrained_solver.hpp): the bordered and the monolithic one give the same
+// motion; the monolithic path reuses its factorisation while the leaflet rests on a stop. The
+// solver-level comparison: tests/unit/immersed/test_bordered_preconditioner.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "engine/fluid/pressure_pulse.hpp"
-#include "engine/immersed/constrained_solver.hpp"
-#include "engine/immersed/embedded_surface.hpp"
 #include "engine/mesh/structured_mesher.hpp"
 #include "engine/run/channel_flow.hpp"
 #include "engine/run/fsi_solver.hpp"
@@ -23,79 +21,6 @@ ChannelMeshParams coarse_channel() {
   ChannelMeshParams p;
   p.h = 1.0 / 16;
   return p;
-}
-
-std::vector<Point> leaflet_at(double theta_deg) {
-  const Point hinge(2.0, 1.0);
-  const double theta = theta_deg * std::numbers::pi / 180.0;
-  return {hinge, hinge + 0.8 * Point(std::cos(theta), -std::sin(theta))};
-}
-
-struct ValveSystem {
-  Mesh mesh;
-  PointLocator locator;
-  FluidSolver fluid;
-  SurfaceSampling sampling;
-  ValveSystem()
-      : mesh(make_half_channel(coarse_channel())), locator(mesh), fluid(mesh, FluidParams{}, [] {
-          ChannelBoundaryOptions bc;
-          bc.inlet_pressure = [](double) { return 500.0; };
-          return channel_boundaries(bc);
-        }()) {
-    sampling = sample_surface(leaflet_at(45.0), false, mesh, locator, 1.5);
-    // A flow to convect: the Stokes solution through the open channel, then one Oseen step.
-    fluid.set_velocity([](const Point& x) { return Vector2(30.0 * x.y() * (2.0 - x.y()), 0.0); }, 0.0);
-    fluid.assemble(1e-3, 1e-3);
-  }
-  SurfaceInterpolation at(double theta_deg) const {
-    return interpolate_at(place_points(leaflet_at(theta_deg), sampling), mesh, locator);
-  }
-};
-
-double relative_difference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return (a - b).lpNorm<Eigen::Infinity>() / std::max(a.lpNorm<Eigen::Infinity>(), 1e-300);
-}
-
-// The preconditioner is the exact inverse of [A_f B; C D]: with the fluid block just factorised
-// GMRES stops after one or two iterations, and both solves meet the same residual tolerance
-// (1e-12 relative), so they agree to the system's conditioning times that (1e-8 allowed).
-TEST(AugmentedSolves, BorderedMatchesMonolithicOnAnEnrichedLeaflet) {
-  ValveSystem s;
-  const SurfaceInterpolation k = s.at(45.0);
-  const PressureEnrichment enriched(s.fluid, leaflet_at(45.0), false, EnrichmentParams{});
-  ASSERT_GT(enriched.size(), 0);
-  const Eigen::VectorXd u_sigma = Eigen::VectorXd::Zero(2 * k.size());
-  ConstrainedSolver monolithic(s.fluid.params().linear_solver, AugmentedSolve::monolithic);
-  ConstrainedSolver bordered(s.fluid.params().linear_solver, AugmentedSolve::bordered);
-  const ConstrainedSolution a = monolithic.solve(s.fluid, k, u_sigma, Refactorise::always, &enriched);
-  const ConstrainedSolution b = bordered.solve(s.fluid, k, u_sigma, Refactorise::always, &enriched);
-  EXPECT_LT(relative_difference(a.state, b.state), 1e-8);
-  EXPECT_LT(relative_difference(a.multipliers, b.multipliers), 1e-8);
-  EXPECT_LT(relative_difference(a.enriched_pressure, b.enriched_pressure), 1e-8);
-  EXPECT_LE(bordered.counts().krylov_iterations, 2);
-  EXPECT_EQ(bordered.counts().factorisations, 1);
-}
-
-// The surface moves (45° -> 60°: other cut triangles, other enriched unknowns): the bordered solve
-// keeps the fluid block's factorisation, solves only the new columns, and still agrees.
-TEST(AugmentedSolves, BorderedFollowsAMovedSurfaceWithoutRefactorising) {
-  ValveSystem s;
-  ConstrainedSolver bordered(s.fluid.params().linear_solver, AugmentedSolve::bordered);
-  ConstrainedSolver monolithic(s.fluid.params().linear_solver, AugmentedSolve::monolithic);
-  for (const double theta : {45.0, 60.0}) {
-    const SurfaceInterpolation k = s.at(theta);
-    const PressureEnrichment enriched(s.fluid, leaflet_at(theta), false, EnrichmentParams{});
-    const Eigen::VectorXd u_sigma = Eigen::VectorXd::Constant(2 * k.size(), 0.5);
-    const ConstrainedSolution a = monolithic.solve(s.fluid, k, u_sigma, Refactorise::always, &enriched);
-    const long columns_before = bordered.counts().column_solves;
-    const ConstrainedSolution b = bordered.solve(s.fluid, k, u_sigma, Refactorise::if_needed, &enriched);
-    EXPECT_LT(relative_difference(a.state, b.state), 1e-8) << theta;
-    EXPECT_LT(relative_difference(a.multipliers, b.multipliers), 1e-8) << theta;
-    if (theta == 60.0) {
-      EXPECT_GT(bordered.counts().column_solves, columns_before);  // the rows the surface reached
-    }
-  }
-  EXPECT_EQ(bordered.counts().factorisations, 1);
 }
 
 // Whole FSI steps: the bordered and the monolithic solves give the same motion (GMRES tolerance
