@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/run/case_input.hpp"
+
 namespace study {
 
 namespace {
@@ -39,9 +41,7 @@ SectionPlan plan_sections(const CaseConfig& config) {
   // Clipped to the open domain: a section on the inlet or outlet boundary is still inside the
   // mesh, but keep a small margin so that shifted sections stay distinct.
   const auto clip = [length](double x) { return std::clamp(x, 0.0, length); };
-  // The valve section one mesh size upstream of the hinge, off the leaflet even when it is closed
-  // at 90° (the engine's Q_valve, engine/run/case_model.cpp).
-  const double valve_x = clip(v.hinge_x - config.mesh.h);
+  const double valve_x = clip(engine::valve_section_x(v.hinge_x, config.mesh.h));  // the engine's Q_valve
   std::vector<double> xs{snap(s.ventricle_x),
                          snap(clip(s.ventricle_x - plan.shift)),
                          snap(clip(s.ventricle_x + plan.shift)),

@@ -8,7 +8,6 @@ namespace engine {
 
 void BorderedPreconditioner::factorise_fluid(const SparseMatrix& fluid_matrix) {
   lu_.factorise(fluid_matrix);
-  ++counts_.fluid_factorisations;
   n_ = static_cast<int>(fluid_matrix.rows());
   slot_of_row_.clear();
   used_slots_ = 0;
@@ -29,7 +28,7 @@ int BorderedPreconditioner::slot_of(int fluid_row) {
   unit[fluid_row] = 1.0;
   lu_.solve(unit, solution);
   g_.col(used_slots_) = solution;
-  ++counts_.column_solves;
+  ++column_solves_;
   slot_of_row_[fluid_row] = used_slots_;
   return used_slots_++;
 }
@@ -101,7 +100,6 @@ void BorderedPreconditioner::set_border(const SparseMatrix& augmented) {
   // factors (the embedded surface's conditioning check guards the multiplier block before this).
   if (m > 0 && (!schur_.matrixLU().allFinite() || (schur_.matrixLU().diagonal().array() == 0.0).any()))
     throw LinearSolverError("the Schur complement of the surface unknowns is singular");
-  ++counts_.borders;
 }
 
 void BorderedPreconditioner::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {

@@ -20,12 +20,6 @@
 
 namespace engine {
 
-struct BorderedCounts {
-  long fluid_factorisations = 0;
-  long column_solves = 0;  // cached columns G_r computed
-  long borders = 0;        // Schur complements built
-};
-
 class BorderedPreconditioner {
  public:
   // Factorises the fluid block (the first `fluid_size` rows and columns of the augmented matrix)
@@ -39,7 +33,7 @@ class BorderedPreconditioner {
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
   // Drops everything: the next factorise_fluid starts afresh (checkpoint refresh).
   void reset();
-  const BorderedCounts& counts() const { return counts_; }
+  long column_solves() const { return column_solves_; }  // cached columns G_r computed
   long symbolic_analyses() const { return lu_.symbolic_analyses(); }
   int border_size() const { return static_cast<int>(c_rows_.size()); }
 
@@ -61,7 +55,7 @@ class BorderedPreconditioner {
   std::vector<std::vector<std::pair<int, double>>> c_rows_;  // C by border row: (fluid column, value)
   Eigen::PartialPivLU<Eigen::MatrixXd> schur_;
   Eigen::MatrixXd b_dense_;                     // B restricted to b_rows_ (|rows| x m)
-  BorderedCounts counts_;
+  long column_solves_ = 0;
 };
 
 }  // namespace engine

@@ -221,7 +221,7 @@ void ConstrainedSolver::request_refactorisation() {
 
 const ConstrainedSolverCounts& ConstrainedSolver::counts() const {
   counts_.symbolic_analyses = lu_.symbolic_analyses() + border_.symbolic_analyses();
-  counts_.column_solves = border_.counts().column_solves;
+  counts_.column_solves = border_.column_solves();
   return counts_;
 }
 

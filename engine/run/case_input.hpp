@@ -51,4 +51,9 @@ struct CaseInput {
 // found when the mesh exists, at the start of run()).
 void validate(const CaseInput& input);
 
+// The abscissa of the valve section (the valve flow rate Q_valve): one nominal mesh size h upstream
+// of the hinge, off the leaflet at every angle — the section x = hinge_x runs along a closed (90°)
+// leaflet, where the discrete velocity flux misses the flow (docs/validation.md).
+inline double valve_section_x(double hinge_x, double h) { return hinge_x - h; }
+
 }  // namespace engine

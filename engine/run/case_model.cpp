@@ -76,10 +76,8 @@ StepRecord CaseModel::record(long n, double t) {
     r.omega = RigidLeaflet::omega(s);
     r.tip_y = leaflet_->tip(s).y();
     r.contact = static_cast<int>(RigidLeaflet::contact(s));
-    // One mesh size upstream of the hinge: the section x = hinge runs along a closed (90°) leaflet,
-    // where the discrete velocity flux misses the flow the pressure carries through it
-    // (docs/validation.md, "The study's 90° flow rate at x = hinge").
-    r.Q_valve = probe_.integrate_section(fluid_->state(), valve_section_x()).flow_rate;
+    r.Q_valve = probe_.integrate_section(fluid_->state(), valve_section_x(leaflet_->params().hinge.x(), input_.mesh.h))
+                    .flow_rate;
     r.E_s = leaflet_->kinetic_energy(s);
     r.dEs_dt = dt > 0 ? (r.E_s - previous_structure_energy_) / dt : 0.0;
     r.D_struct = s.dissipation;

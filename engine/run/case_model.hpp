@@ -57,7 +57,6 @@ class CaseModel {
   std::unique_ptr<FsiSolver> fsi_;                 // transient runs with a structure
   std::optional<SteadyValveSolution> steady_;      // steady runs with a structure
   FieldProbe probe_;                               // the flow rate through the valve section
-  double valve_section_x() const { return leaflet_->params().hinge.x() - input_.mesh.h; }
   double previous_structure_energy_ = 0;           // E_s of the last record (its rate)
   contract::PhaseSeconds phase_totals() const;     // since the start, over fluid and coupling
   contract::PhaseSeconds phase_mark_;              // phase_totals() at the last record
