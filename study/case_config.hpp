@@ -24,6 +24,9 @@ struct GeometryConfig {
 struct MeshConfig {
   double h{};                                     // nominal cell size [cm]
   double refine_begin{}, refine_end{}, refinement{};  // cells of h / refinement on [begin, end]
+  // > 1: a Gmsh mesh with cells of h / leaflet_refinement in the leaflet's sweep widened by
+  // leaflet_margin [cm] (engine::LeafletRegion).
+  double leaflet_refinement{}, leaflet_margin{};
   bool operator==(const MeshConfig&) const = default;
 };
 

@@ -40,6 +40,11 @@ void geometry_rules(const Resolver& r, CaseConfig& c) {
              "the sinus must end inside the channel: sinus_start + sinus_length <= geometry.length");
   }
   const MeshConfig& m = c.mesh;
+  if (m.leaflet_refinement > 1 && m.refinement > 1)
+    r.fail("mesh", "leaflet_refinement", m.leaflet_refinement,
+           "must be 1 when mesh.refinement > 1 (the graded band is the structured mesh's; choose one)");
+  if (m.leaflet_refinement > 1 && c.valve.mode == ValveMode::none)
+    r.fail("mesh", "leaflet_refinement", m.leaflet_refinement, "refines about the leaflet: it needs a valve (valve.mode)");
   if (m.refinement > 1) {
     in_range(r, "mesh", "refine_begin", m.refine_begin, 0, false, g.length, true, "inside the channel");
     in_range(r, "mesh", "refine_end", m.refine_end, m.refine_begin, true, g.length, false,

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 
 #include "study/config_rules.hpp"
@@ -41,8 +42,16 @@ double widest_wall(const GeometryConfig& g) {
 
 // Cells of the structured half channel: length / h columns plus the refined region's extra ones
 // (its blends of 0.5 cm on each side counted as refined), widest wall / h rows, two triangles each.
+// A leaflet-refined Gmsh mesh: about 2.3 triangles per h^2 of area (equilateral cells of side h),
+// r^2 times that over the sweep widened by the margin and half the growth back to h (rate 0.2).
 double estimated_triangles(const CaseConfig& c) {
   const MeshConfig& m = c.mesh;
+  if (m.leaflet_refinement > 1) {
+    const double r = m.leaflet_refinement, per_area = 4.0 / std::sqrt(3.0) / (m.h * m.h);
+    const double reach = c.valve.length + m.leaflet_margin + 0.5 * (m.h - m.h / r) / 0.2;
+    const double fine_area = std::numbers::pi * reach * reach / 4.0 + 2.0 * reach * (reach - c.valve.length);
+    return per_area * (c.geometry.length * widest_wall(c.geometry) + fine_area * (r * r - 1.0));
+  }
   double columns = c.geometry.length / m.h;
   if (m.refinement > 1) columns += (m.refine_end - m.refine_begin + 1.0) * (m.refinement - 1) / m.h;
   return 2.0 * columns * std::ceil(widest_wall(c.geometry) / m.h);
@@ -68,14 +77,14 @@ void size_rules(const Resolver& r, const CaseConfig& c) {
   // makes the multiplier system singular.
   const MeshConfig& m = c.mesh;
   const bool refined = m.refinement > 1 && m.refine_begin <= c.valve.hinge_x && c.valve.hinge_x <= m.refine_end;
-  const double cell = refined ? m.h / m.refinement : m.h;
+  const double cell = m.h / std::max(refined ? m.refinement : 1.0, m.leaflet_refinement);
   if (c.valve.mode != ValveMode::none && !(c.valve.length >= 2 * cell))
     r.fail("valve", "length", c.valve.length,
            "must be at least two mesh cells at the hinge (2 × " + num(cell) +
                " cm): the embedded leaflet needs two multiplier points 1.5 cells apart (or refine the mesh there)");
   const double triangles = estimated_triangles(c);
   if (!(triangles <= ReaderLimits::triangles)) {
-    const auto [section, key] = culprit(r, {{"mesh", "h"}, {"mesh", "refinement"}, {"geometry", "length"}, {"mesh", "h"}});
+    const auto [section, key] = culprit(r, {{"mesh", "h"}, {"mesh", "refinement"}, {"mesh", "leaflet_refinement"}, {"geometry", "length"}, {"mesh", "h"}});
     r.fail(section, key, find_parameter(section + "." + key)->get(c),
            "gives a mesh of about " + count(triangles) + " triangles: a case may have at most " +
                num(ReaderLimits::triangles) + " (coarsen mesh.h or the refinement)");
@@ -85,7 +94,7 @@ void size_rules(const Resolver& r, const CaseConfig& c) {
     r.fail("sections", "spacing", c.sections.spacing,
            "gives about " + count(candidates) + " vena-contracta candidate sections: at most " +
                num(ReaderLimits::candidate_sections) + " (a larger spacing)");
-  const double finest_cell = c.mesh.h / std::max(1.0, c.mesh.refinement);
+  const double finest_cell = c.mesh.h / std::max({1.0, c.mesh.refinement, c.mesh.leaflet_refinement});
   const double samples =
       c.sections.samples > 0 ? c.sections.samples : 4.0 * widest_wall(c.geometry) / finest_cell + 1;
   const double points = samples * (candidates + 8);

@@ -142,6 +142,12 @@ std::vector<Parameter> build_schema() {
              {"mesh.refine_begin", 0.0, "[0, inf)", "cm", "start of the refined region", "< geometry.length when refinement > 1"}),
       number(&C::mesh, &MeshConfig::refine_end,
              {"mesh.refine_end", 0.0, "[0, inf)", "cm", "end of the refined region", "in (refine_begin, geometry.length] when refinement > 1"}),
+      number(&C::mesh, &MeshConfig::leaflet_refinement,
+             {"mesh.leaflet_refinement", 1.0, "[1, 64]", "1",
+              "> 1: an unstructured Gmsh mesh with cells of h / leaflet_refinement where the leaflet lives (its quarter-disc sweep widened by leaflet_margin), growing back to h",
+              "1 when mesh.refinement > 1; needs a valve"}),
+      number(&C::mesh, &MeshConfig::leaflet_margin,
+             {"mesh.leaflet_margin", 0.1, "[0, 1]", "cm", "how far the refined region reaches beyond the leaflet's sweep (the gap under the closed tip, the upstream face)"}),
       // fluid
       number(&C::fluid, &FluidConfig::rho, {"fluid.rho", 1.0, "(0, inf)", "g/cm^3", "density"}),
       number(&C::fluid, &FluidConfig::eta, {"fluid.eta", 0.03, "(0, inf)", "P", "dynamic viscosity"}),

@@ -36,6 +36,11 @@ engine::ChannelMeshParams mesh_of(const CaseConfig& c) {
   p.h = c.mesh.h;
   if (c.mesh.refinement > 1.0)
     p.x_refinement = engine::GradedRegion{c.mesh.refine_begin, c.mesh.refine_end, c.mesh.refinement, 0.5};
+  if (c.mesh.leaflet_refinement > 1.0)
+    p.leaflet_region = engine::LeafletRegion{.hinge = engine::Point(c.valve.hinge_x, c.valve.hinge_y),
+                                             .length = c.valve.length,
+                                             .margin = c.mesh.leaflet_margin,
+                                             .refinement = c.mesh.leaflet_refinement};
   if (detail::varies_along_x(c.geometry))
     p.wall_profile = [g = c.geometry](double x) { return detail::wall_height(g, x); };
   return p;
@@ -95,13 +100,17 @@ engine::FsiParams coupling_of(const CaseConfig& c) {
 }
 
 // Engine parameter names that are not the protocol's: engine name -> protocol path.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 22> kRenamed{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 26> kRenamed{{
     {"mesh.length", "geometry.length"},
     {"mesh.height", "geometry.height"},
     {"mesh.wall_profile", "geometry.sinus_amplitude"},
     {"mesh.x_refinement.begin", "mesh.refine_begin"},
     {"mesh.x_refinement.end", "mesh.refine_end"},
     {"mesh.x_refinement.refinement", "mesh.refinement"},
+    {"mesh.leaflet_region.refinement", "mesh.leaflet_refinement"},
+    {"mesh.leaflet_region.margin", "mesh.leaflet_margin"},
+    {"mesh.leaflet_region.hinge", "valve.hinge_x"},
+    {"mesh.leaflet_region.length", "valve.length"},
     {"linear_solver.refactorisation_interval", "fluid.refactorisation_interval"},
     {"pulse.t1", "inlet.t1"},
     {"pulse.t2", "inlet.t2"},

@@ -10,23 +10,11 @@
 #include <unordered_map>
 
 #include "engine/common/errors.hpp"
+#include "engine/mesh/gmsh_session.hpp"
 
 namespace engine::bodyfitted {
 
 namespace {
-
-// Gmsh keeps one global model: one session per mesh, finalised on every exit
-// path.
-struct GmshSession {
-  GmshSession() {
-    gmsh::initialize(0, nullptr, false);
-    gmsh::option::setNumber("General.Terminal", 0);
-    gmsh::option::setNumber("General.Verbosity", 0);
-  }
-  ~GmshSession() { gmsh::finalize(); }
-  GmshSession(const GmshSession&) = delete;
-  GmshSession& operator=(const GmshSession&) = delete;
-};
 
 double segment_distance(const Point& p, const Point& a, const Point& b) {
   const Point d = b - a;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/common/errors.hpp"
+#include "engine/mesh/gmsh_channel.hpp"
 
 namespace engine {
 
@@ -217,6 +218,7 @@ std::vector<double> graded_nodes(double a, double b, double h,
 }
 
 Mesh make_half_channel(const ChannelMeshParams& params) {
+  if (params.leaflet_region) return make_gmsh_channel(params);
   require_positive(params.length, "mesh.length");
   require_positive(params.height, "mesh.height");
   require_positive(params.h, "mesh.h");

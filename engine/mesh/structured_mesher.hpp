@@ -1,5 +1,6 @@
 #pragma once
-// Structured triangulations of the half channel and of a plain rectangle (SPEC §1, §5).
+// Triangulations of the half channel and of a plain rectangle (SPEC §1, §5): structured, or for
+// a channel refined where its leaflet lives, unstructured by Gmsh (engine/mesh/gmsh_channel.cpp).
 #include <functional>
 #include <optional>
 
@@ -14,6 +15,19 @@ struct GradedRegion {
   double end = 0.0;
   double refinement = 1.0;  // >= 1
   double transition = 0.5;  // > 0, length of the blend on each side
+};
+
+// The region a leaflet hinged on the top wall sweeps as it opens downstream (θ in [0°, 90°], tip
+// at hinge + length (cos θ, −sin θ)): the quarter disc of radius `length` below and downstream of
+// the hinge, widened by `margin` on every side (the closed leaflet's upstream face, the gap under
+// its tip, the tip at every angle). Cells of h / refinement there, growing back to h at `growth`
+// (cell size per unit distance) outside.
+struct LeafletRegion {
+  Point hinge{0.0, 0.0};
+  double length = 0.0;      // > 0 [cm]
+  double margin = 0.1;      // >= 0 [cm]
+  double refinement = 1.0;  // >= 1
+  double growth = 0.2;      // > 0
 };
 
 // How each structured quad is split into two triangles.
@@ -33,6 +47,9 @@ struct ChannelMeshParams {
   std::optional<GradedRegion> y_refinement;  // in units of the local channel height, within [0, 1]
   std::function<double(double)> wall_profile;  // y_wall(x) > 0; empty: flat wall at `height`
   DiagonalPattern pattern = DiagonalPattern::alternating;
+  // Set: an unstructured Gmsh mesh of size h refined in the leaflet's region (x_refinement,
+  // y_refinement and pattern then do not apply and must be left unset).
+  std::optional<LeafletRegion> leaflet_region;
 };
 Mesh make_half_channel(const ChannelMeshParams& params);
 

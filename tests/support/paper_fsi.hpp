@@ -30,6 +30,7 @@ struct PaperFsiOptions {
   double constant_relaxation = 0.5;
   int max_coupling_iterations = 50;
   bool sinus = false;  // the aortic-sinus wall of Test 2 (SPEC §5 defaults)
+  double leaflet_refinement = 1.0;  // > 1: the Gmsh channel with cells h / this in the leaflet's sweep
 };
 
 inline std::vector<FsiSample> run_paper_fsi(const PaperFsiOptions& o) {
@@ -37,6 +38,8 @@ inline std::vector<FsiSample> run_paper_fsi(const PaperFsiOptions& o) {
   ChannelMeshParams mp;
   mp.h = o.h;
   if (o.sinus) mp.wall_profile = sinus_wall();
+  if (o.leaflet_refinement > 1.0)
+    mp.leaflet_region = LeafletRegion{.hinge = Point(2.0, 1.0), .length = 0.8, .refinement = o.leaflet_refinement};
   const Mesh mesh = make_half_channel(mp);
   ChannelBoundaryOptions bc;
   const PaperPulse pulse;

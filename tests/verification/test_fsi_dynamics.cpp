@@ -14,9 +14,11 @@
 
 using test_support::FsiSample;
 
-TEST(FsiDynamics, PulseOpensTheValveToItsStopAndClosesIt) {
-  test_support::PaperFsiOptions o;  // h = 1/16, dt = 1e-3, block 45°, t in [0, 0.8]
-  const auto s = test_support::run_paper_fsi(o);
+namespace {
+
+// closes_within_the_cycle: the leaflet is back at 90° before t = 0.8 (the structured h = 1/16
+// mesh); otherwise it must at least have turned 10° back towards closing by t = 0.75.
+void expect_opens_to_its_stop_and_closes(const std::vector<FsiSample>& s, bool closes_within_the_cycle) {
   double sum = 0, worst = 0;
   int max_iterations = 0;
   bool reached_stop = false, stayed = true, stayed_closed = true;
@@ -47,6 +49,15 @@ TEST(FsiDynamics, PulseOpensTheValveToItsStopAndClosesIt) {
   // Tip ordinate at the 45° stop: 1 - 0.8 sin 45° = 0.4343 (the paper's Fig. 5 plateau).
   const auto at_stop = std::find_if(s.begin(), s.end(), [](const FsiSample& x) { return x.t >= 0.3; });
   EXPECT_NEAR(at_stop->tip_y, 1 - 0.8 * std::sin(M_PI / 4), 1e-9);
+  EXPECT_LE(sum / s.size(), 4.0);  // issue target: mean <= 4 with Aitken
+  EXPECT_LT(worst, 1e-8);          // energy identity including P_valve
+  if (!closes_within_the_cycle) {
+    const auto at = [&](double t) {
+      return std::find_if(s.begin(), s.end(), [&](const FsiSample& x) { return x.t >= t - 1e-12; })->theta_deg;
+    };
+    EXPECT_GT(at(0.75), at(0.5) + 10.0);
+    return;
+  }
   // Closing: the -p0 plateau brings it back to the 90° stop (tip 0.2) before the end of the cycle,
   // and it is not released before the inlet pressure turns positive (t = 0.75).
   ASSERT_GT(closed_at, 0.5);
@@ -56,6 +67,22 @@ TEST(FsiDynamics, PulseOpensTheValveToItsStopAndClosesIt) {
   EXPECT_TRUE(stayed_closed);
   EXPECT_TRUE(released_at < 0 || released_at > 0.75) << released_at;
   EXPECT_GT(s.back().theta_deg, 89.0);
-  EXPECT_LE(sum / s.size(), 4.0);  // issue target: mean <= 4 with Aitken
-  EXPECT_LT(worst, 1e-8);          // energy identity including P_valve
+}
+
+}  // namespace
+
+TEST(FsiDynamics, PulseOpensTheValveToItsStopAndClosesIt) {
+  test_support::PaperFsiOptions o;  // h = 1/16, dt = 1e-3, block 45°, t in [0, 0.8]
+  expect_opens_to_its_stop_and_closes(test_support::run_paper_fsi(o), true);
+}
+
+// The same on the unstructured Gmsh channel refined in the leaflet's sweep (cells h/2 there): the
+// moving leaflet, its enrichment, its stops and the energy identity do not depend on a structured
+// mesh. The closing is slower there: the forward flow decelerates less under the negative pressure
+// (Q at t = 0.5: −3.1 on the structured h = 1/16 mesh, −1.1 at 1/32, +7.2 on this one; measured,
+// docs/validation.md), and the leaflet, at 67° by t = 0.75, is not closed before the pulse reopens it.
+TEST(FsiDynamics, SameOnTheGmshMeshRefinedAboutTheLeaflet) {
+  test_support::PaperFsiOptions o;
+  o.leaflet_refinement = 2.0;
+  expect_opens_to_its_stop_and_closes(test_support::run_paper_fsi(o), false);
 }

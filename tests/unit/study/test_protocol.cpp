@@ -524,6 +524,14 @@ TEST(ProtocolErrors, MeshAndFluid) {
   EXPECT_ERROR(one_case({{"mesh", {{"refinement", 2}, {"refine_begin", 3}, {"refine_end", 3}}}}),
                "cases[0].mesh.refine_end = 3: must lie in (3, 6]");
   EXPECT_EQ(error_of(one_case({{"mesh", {{"refinement", 1}, {"refine_begin", 3}, {"refine_end", 1}}}})), "");
+  EXPECT_ERROR(one_case({{"mesh", {{"leaflet_refinement", 0.5}}}}),
+               "cases[0].mesh.leaflet_refinement = 0.5: must lie in [1, 64]");
+  EXPECT_ERROR(one_case({{"mesh", {{"leaflet_margin", -0.1}}}}), "cases[0].mesh.leaflet_margin = -0.1: must lie in [0, 1]");
+  EXPECT_ERROR(one_case({{"mesh", {{"leaflet_refinement", 2}, {"refinement", 2}, {"refine_begin", 1}, {"refine_end", 3}}}}),
+               "cases[0].mesh.leaflet_refinement = 2: must be 1 when mesh.refinement > 1");
+  EXPECT_ERROR(one_case({{"mesh", {{"leaflet_refinement", 2}}}, {"valve", {{"mode", "none"}}}}),
+               "cases[0].mesh.leaflet_refinement = 2: refines about the leaflet: it needs a valve");
+  EXPECT_EQ(error_of(one_case({{"mesh", {{"leaflet_refinement", 3}, {"leaflet_margin", 0.05}}}})), "");
   EXPECT_ERROR(one_case({{"fluid", {{"rho", 0}}}}), "cases[0].fluid.rho = 0: must be positive");
   EXPECT_ERROR(one_case({{"fluid", {{"eta", -0.03}}}}), "cases[0].fluid.eta = -0.03: must be positive");
   EXPECT_ERROR(one_case({{"fluid", {{"pressure_stabilisation", -0.1}}}}),
