@@ -78,9 +78,10 @@ TEST(FsiDynamics, PulseOpensTheValveToItsStopAndClosesIt) {
 
 // The same on the unstructured Gmsh channel refined in the leaflet's sweep (cells h/2 there): the
 // moving leaflet, its enrichment, its stops and the energy identity do not depend on a structured
-// mesh. The closing is slower there: the forward flow decelerates less under the negative pressure
-// (Q at t = 0.5: −3.1 on the structured h = 1/16 mesh, −1.1 at 1/32, +7.2 on this one; measured,
-// docs/validation.md), and the leaflet, at 67° by t = 0.75, is not closed before the pulse reopens it.
+// mesh. On this coarse mesh (h = 1/16 away from the leaflet) the forward flow decelerates less
+// under the negative pressure than on the structured one (Q at t = 0.4: 11.6 against 7.7 cm²/s;
+// at h = 1/32 the two meshes give 9.5 and 8.8: they bracket it), so the leaflet, at 67° by
+// t = 0.75, is not closed before the pulse reopens it (measured, docs/validation.md).
 TEST(FsiDynamics, SameOnTheGmshMeshRefinedAboutTheLeaflet) {
   test_support::PaperFsiOptions o;
   o.leaflet_refinement = 2.0;

@@ -165,7 +165,7 @@ TEST(ShippedProtocol, TheSweepsRankTheGradesWithinEachSliceOfFlowAndAorta) {
 TEST(ShippedProtocol, RoundTripOfEveryCase) {
   int n = 0;
   for (const char* file : {"stenosis_grades.json", "ci_quick.json", "fixed_leaflet_stokes.json", "ci_sweep.json",
-                           "validation_sweep.json"}) {
+                           "validation_sweep.json", "fixed_leaflet_refined.json", "fixed_leaflet_refined_ladder.json"}) {
     for (const auto& c : study::read_protocol(kProtocols / file).cases) {
       EXPECT_EQ(c.resolved, study::to_json(c.config)) << c.name;
       const auto back = study::config_from_json(c.resolved, "x");
@@ -175,14 +175,14 @@ TEST(ShippedProtocol, RoundTripOfEveryCase) {
       ++n;
     }
   }
-  EXPECT_EQ(n, 11 + 6 + 2 * 72);  // the validation sweep's 72 cases have their companions
+  EXPECT_EQ(n, 11 + 6 + 2 * 72 + 12 + 12);  // the validation sweep's 72 cases have their companions
 }
 
 // ---- resolution, merge, sweep ------------------------------------------------------------------
 
 TEST(Resolve, EveryKeyPresent) {
   const json j = study::to_json(study::default_config());
-  const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 4},     {"fluid", 6},   {"inlet", 12},
+  const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 6},     {"fluid", 6},   {"inlet", 12},
                                                        {"valve", 11},   {"coupling", 6}, {"surface", 2}, {"time", 6},
                                                        {"sections", 5}, {"output", 2},   {"limits", 2},
                                                        {"uncertainty", 3}, {"reference", 2}};
