@@ -3,9 +3,10 @@
 // fluid-only step (tube without valve), an implicit FSI step (Aitken) and a geometry-explicit
 // FSI step, with the mean and max coupling iterations; then the same for constant relaxation.
 // Each FSI variant with the bordered solve (default) and the monolithic one (augmented LU per step).
-// Usage: fsi_step [n=32] [interval=10] [all|bordered|monolithic|both] [cycle]   (refactorisation
-// interval of the linear solver; "all" adds constant relaxation, bordered/monolithic run only that
-// solve; "cycle" times steps 1..800, the whole first cycle with its rest phases on the stops)
+// Usage: fsi_step [n=32] [interval=10] [all|bordered|monolithic|both] [cycle|opening] [r=1]
+// (refactorisation interval of the linear solver; "all" adds constant relaxation,
+// bordered/monolithic run only that solve; "cycle" times steps 1..800, the whole first cycle with
+// its rest phases on the stops; r > 1: the Gmsh channel with cells h / r in the leaflet's sweep)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -90,10 +91,13 @@ int main(int argc, char** argv) {
   const int interval = argc > 2 ? std::atoi(argv[2]) : 10;
   ChannelMeshParams mp;
   mp.h = 1.0 / n;
+  const double r = argc > 5 ? std::atof(argv[5]) : 1.0;
+  if (r > 1.0) mp.leaflet_region = LeafletRegion{.hinge = Point(2.0, 1.0), .length = 0.8, .refinement = r};
   const Mesh mesh = make_half_channel(mp);
   if (argc > 4 && std::string(argv[4]) == "cycle") first_step = 1, last_step = 800;
-  std::printf("h = 1/%d (%d vertices), refactorisation interval %d, steps %d..%d, mean per step\n", n,
-              mesh.num_vertices(), interval, first_step, last_step);
+  std::printf("h = 1/%d%s (%d vertices), refactorisation interval %d, steps %d..%d, mean per step\n", n,
+              r > 1.0 ? (", Gmsh, cells h/" + std::to_string(r) + " in the sweep").c_str() : "", mesh.num_vertices(),
+              interval, first_step, last_step);
   std::printf("| variant | step [ms] | / fluid-only | mean iterations | max iterations | GMRES per solve | factorisations | column solves per step |\n|---|---|---|---|---|---|---|---|\n");
   const Timing fluid = run(mesh, interval, 0, CouplingParams::Acceleration::aitken, 0);
   std::printf("| fluid only | %.2f | 1.00 | - | - | | | |\n", fluid.mean_ms);

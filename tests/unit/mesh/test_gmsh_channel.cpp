@@ -56,9 +56,10 @@ TEST(GmshChannel, DistanceToTheSweepIsTheQuarterDiscs) {
 // size asked for within the factor Gmsh's frontal mesher keeps (measured 0.7–1.3, allowed 0.5–1.6).
 TEST(GmshChannel, FlatChannelIsExactAndRefinedInTheSweep) {
   const double h = 1.0 / 16.0, refinement = 4.0;
-  const Mesh mesh = make_half_channel(refined_channel(h, refinement));
+  const ChannelMeshParams params = refined_channel(h, refinement);
+  const Mesh mesh = make_half_channel(params);
   double area = 0.0, fine_max = 0.0, far_min = 1e9, far_max = 0.0;
-  const LeafletRegion& region = *refined_channel(h, refinement).leaflet_region;
+  const LeafletRegion& region = *params.leaflet_region;
   for (int t = 0; t < mesh.num_triangles(); ++t) {
     area += mesh.area(t);
     const auto& k = mesh.triangles[t];
