@@ -16,12 +16,6 @@ namespace engine::bodyfitted {
 
 namespace {
 
-double segment_distance(const Point& p, const Point& a, const Point& b) {
-  const Point d = b - a;
-  const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-  return (p - (a + t * d)).norm();
-}
-
 double cross(const Point& a, const Point& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // size = base (r/R)^g inside R, floored where it would reach half the distance
@@ -97,7 +91,7 @@ SlitMesh make_slit_mesh(const SlitMeshParams& q) {
     s = std::min(s, graded((p - corner_in).norm(), far, q.corner_radius, q.grading, 1.0));
     s = std::min(s, graded((p - corner_out).norm(), far, q.corner_radius, q.grading, 1.0));
     if (q.leaflet) {
-      s = std::min(s, q.h + q.growth * segment_distance(p, hinge, tip));
+      s = std::min(s, q.h + q.growth * distance_to_segment(p, hinge, tip));
       s = std::min(s, graded((p - tip).norm(), q.h, q.tip_radius, q.grading, q.growth));
       s = std::min(s, graded((p - hinge).norm(), q.h, q.hinge_radius, q.grading, q.growth));
     }
@@ -154,20 +148,8 @@ SlitMesh make_slit_mesh(const SlitMeshParams& q) {
       const int surface = geo::addPlaneSurface({geo::addCurveLoop(loop)});
       geo::synchronize();
       if (q.leaflet) gmsh::model::mesh::embed(1, {leaflet_curve}, 2, surface);
-      gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
-      gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
-      gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
-      gmsh::option::setNumber("Mesh.Algorithm", q.algorithm);
       gmsh::option::setNumber("Mesh.RandomFactor", random_factor);
-      gmsh::option::setNumber("Mesh.MeshSizeMax", far);
-      gmsh::model::mesh::setSizeCallback([&](int, int, double x, double y, double) { return size_at(x, y); });
-      try {
-        gmsh::model::mesh::generate(2);
-      } catch (const std::exception& e) {
-        throw MeshError(std::string("Gmsh failed to mesh the slit channel: ") + e.what());
-      } catch (...) {
-        throw MeshError("Gmsh failed to mesh the slit channel");
-      }
+      generate_2d(size_at, far, q.algorithm, "the slit channel");
       gmsh::model::mesh::getNodes(node_tags, coords, parametric, -1, -1, true, false);
       gmsh::model::mesh::getElementsByType(2, tri_tags, tri_nodes, surface);
       if (q.leaflet) gmsh::model::mesh::getElementsByType(1, line_tags, line_nodes, leaflet_curve);
@@ -213,7 +195,7 @@ SlitMesh make_slit_mesh(const SlitMeshParams& q) {
     on_leaflet.assign(vertices.size(), 0);
     for (std::size_t t : line_nodes) {
       const int v = vertex_of(t);
-      if (segment_distance(vertices[v], hinge, tip) > eps) throw MeshError("a leaflet node is off the segment");
+      if (distance_to_segment(vertices[v], hinge, tip) > eps) throw MeshError("a leaflet node is off the segment");
       on_leaflet[v] = 1;
     }
     auto nearest = [&](const Point& p) {
@@ -275,7 +257,7 @@ SlitMesh make_slit_mesh(const SlitMeshParams& q) {
       if (edge_use[std::minmax(a, b)] != 1) continue;
       const Point m = 0.5 * (out.nodes[a] + out.nodes[b]);
       int tag = -1;
-      if (q.leaflet && m.y() < q.height - eps && segment_distance(m, hinge, tip) < eps) {
+      if (q.leaflet && m.y() < q.height - eps && distance_to_segment(m, hinge, tip) < eps) {
         // the copies (ids past the original vertices) make the downstream face;
         // the tip is shared
         const bool down = a >= static_cast<int>(copy.size()) || b >= static_cast<int>(copy.size());

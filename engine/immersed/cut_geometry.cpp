@@ -12,12 +12,6 @@ namespace {
 
 double cross(const Point& a, const Point& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-double segment_distance(const Point& x, const Point& a, const Point& b) {
-  const Point d = b - a;
-  const double t = std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-  return (x - (a + t * d)).norm();
-}
-
 bool inside_polygon(const Point& x, const std::vector<Point>& polygon) {
   bool inside = false;
   for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
@@ -46,7 +40,7 @@ std::vector<double> polygon_levels(const Mesh& mesh, const std::vector<Point>& p
     }
     double distance = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < polygon.size(); ++i)
-      distance = std::min(distance, segment_distance(x, polygon[i], polygon[(i + 1) % polygon.size()]));
+      distance = std::min(distance, distance_to_segment(x, polygon[i], polygon[(i + 1) % polygon.size()]));
     d[v] = inside_polygon(x, polygon) ? -distance : distance;
   }
   return d;

@@ -13,12 +13,6 @@ namespace engine {
 
 namespace {
 
-double segment_distance(const Point& p, const Point& a, const Point& b) {
-  const Point d = b - a;
-  const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-  return (p - (a + t * d)).norm();
-}
-
 void check_region(const ChannelMeshParams& params, const LeafletRegion& region,
                   const std::function<double(double)>& wall) {
   require(!params.x_refinement && !params.y_refinement, "mesh.x_refinement", 1.0,
@@ -60,8 +54,8 @@ double distance_to_sweep(const Point& p, const LeafletRegion& region) {
   // The quarter disc is convex: the distance is the one to the nearest of its three sides.
   const double phi = std::clamp(std::atan2(d.y(), d.x()), -0.5 * std::numbers::pi, 0.0);
   const Point on_arc = region.hinge + L * Point(std::cos(phi), std::sin(phi));
-  return std::min({(p - on_arc).norm(), segment_distance(p, region.hinge, region.hinge + Point(L, 0.0)),
-                   segment_distance(p, region.hinge, region.hinge - Point(0.0, L))});
+  return std::min({(p - on_arc).norm(), distance_to_segment(p, region.hinge, region.hinge + Point(L, 0.0)),
+                   distance_to_segment(p, region.hinge, region.hinge - Point(0.0, L))});
 }
 
 double leaflet_region_size(const Point& p, double h, const LeafletRegion& region) {
@@ -106,20 +100,9 @@ Mesh make_gmsh_channel(const ChannelMeshParams& params) {
     }
     const int surface = geo::addPlaneSurface({geo::addCurveLoop({axis, outlet, wall_down, wall_up, inlet})});
     geo::synchronize();
-    gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
-    gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
-    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
-    gmsh::option::setNumber("Mesh.Algorithm", 6);  // Frontal-Delaunay: well-shaped triangles
-    gmsh::option::setNumber("Mesh.MeshSizeMax", params.h);
-    gmsh::model::mesh::setSizeCallback(
-        [&](int, int, double x, double y, double) { return leaflet_region_size(Point(x, y), params.h, region); });
-    try {
-      gmsh::model::mesh::generate(2);
-    } catch (const std::exception& e) {
-      throw MeshError(std::string("Gmsh failed to mesh the channel: ") + e.what());
-    } catch (...) {
-      throw MeshError("Gmsh failed to mesh the channel");
-    }
+    // Frontal-Delaunay (6): well-shaped triangles.
+    generate_2d([&](double x, double y) { return leaflet_region_size(Point(x, y), params.h, region); }, params.h, 6,
+                "the channel");
     gmsh::model::mesh::getNodes(node_tags, coords, parametric, -1, -1, true, false);
     gmsh::model::mesh::getElementsByType(2, tri_tags, tri_nodes, surface);
     // Tag ids as the structured channel's: inlet 0, outlet 1, wall 2, axis 3.

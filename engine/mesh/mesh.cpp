@@ -208,4 +208,10 @@ void validate(const Mesh& mesh) {
   check_hull_tagged(mesh, sides, tagged);
 }
 
+double distance_to_segment(const Point& x, const Point& a, const Point& b) {
+  const Point d = b - a;
+  const double t = std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+  return (x - (a + t * d)).norm();
+}
+
 }  // namespace engine

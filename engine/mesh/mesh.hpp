@@ -44,6 +44,9 @@ struct Mesh {
   std::vector<int> boundary_vertices(int tag) const;
 };
 
+// Distance from x to the segment [a, b] (a != b).
+double distance_to_segment(const Point& x, const Point& a, const Point& b);
+
 // Checks the invariants above (indices in range, positive areas, boundary edges are edges of a
 // triangle with the domain on their left, every edge on the hull is tagged, tags in range).
 // Throws MeshError naming the first violation.

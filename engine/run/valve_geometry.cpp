@@ -10,12 +10,6 @@ namespace engine {
 
 namespace {
 
-double distance_to_segment(const Point& x, const Point& a, const Point& b) {
-  const Eigen::Vector2d d = b - a;
-  const double t = std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-  return (x - (a + t * d)).norm();
-}
-
 std::string text(const Point& x) { return "(" + to_text(x.x()) + ", " + to_text(x.y()) + ")"; }
 
 }  // namespace

@@ -12,5 +12,4 @@ namespace engine {
 // valve.length (the leaflet leaves the mesh at some angle, e.g. crosses the axis).
 void check_leaflet_fits(const RigidLeafletParams& valve, const Mesh& mesh, const std::string& wall_tag = "wall");
 
-
 }  // namespace engine

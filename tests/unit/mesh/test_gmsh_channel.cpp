@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -53,7 +54,8 @@ TEST(GmshChannel, DistanceToTheSweepIsTheQuarterDiscs) {
 // The domain and its boundaries are exact (straight sides), the hinge is a vertex, the sweep has
 // cells of about h / refinement and the far field of about h, at far fewer vertices than a
 // uniformly fine mesh. Tolerances: areas and lengths to rounding (1e-12); cell sizes against the
-// size asked for within the factor Gmsh's frontal mesher keeps (measured 0.7–1.3, allowed 0.5–1.6).
+// size asked for within the factor Gmsh's frontal mesher keeps (measured: largest side in the sweep
+// 1.14 h/r, far-field sides 0.73–1.16 h; allowed 0.5–1.6).
 TEST(GmshChannel, FlatChannelIsExactAndRefinedInTheSweep) {
   const double h = 1.0 / 16.0, refinement = 4.0;
   const ChannelMeshParams params = refined_channel(h, refinement);
@@ -77,6 +79,8 @@ TEST(GmshChannel, FlatChannelIsExactAndRefinedInTheSweep) {
   EXPECT_NEAR(boundary_length(mesh, "wall"), 6.0, 1e-12);
   EXPECT_NEAR(boundary_length(mesh, "axis"), 6.0, 1e-12);
   EXPECT_TRUE(has_vertex(mesh, Point(2.0, 1.0)));
+  std::printf("largest side in the sweep %.3f h/r, far field sides %.3f..%.3f h, %d vertices\n",
+              fine_max / (h / refinement), far_min / h, far_max / h, mesh.num_vertices());
   EXPECT_LT(fine_max, 1.6 * h / refinement);
   EXPECT_GT(far_min, 0.5 * h);
   EXPECT_LT(far_max, 1.6 * h);
