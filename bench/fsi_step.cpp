@@ -30,7 +30,7 @@ int first_step = 21, last_step = 220;  // the opening phase; "cycle": 1..800, th
 struct Timing {
   double mean_ms = 0, mean_iterations = 0;
   int max_iterations = 0;
-  double krylov_per_solve = 0, factorisations = 0, column_solves_per_step = 0;
+  double krylov_per_solve = 0, solves_per_step = 0, factorisations = 0, column_solves_per_step = 0;
 };
 
 // kind: 0 fluid only, 1 implicit, 2 geometry-explicit; acceleration for kind 1.
@@ -55,8 +55,10 @@ Timing run(const Mesh& mesh, int interval, int kind, CouplingParams::Acceleratio
   Timing t;
   const double dt = 1e-3;
   ConstrainedSolverCounts before;
+  SolverCounts fluid_before;
   for (int n = 1; n <= last_step; ++n) {
     if (n == first_step && kind != 0) before = fsi.linear_solver_counts();
+    if (n == first_step && kind == 0) fluid_before = fluid.solver_counts();
     const auto start = Clock::now();
     int iterations = 1;
     if (kind == 0)
@@ -74,12 +76,20 @@ Timing run(const Mesh& mesh, int interval, int kind, CouplingParams::Acceleratio
   double mean = 0;
   for (double s : times) mean += s / times.size();
   t.mean_ms = 1e3 * mean;
-  if (kind != 0) {
+  const double steps = last_step - first_step + 1;
+  if (kind == 0) {
+    const SolverCounts& c = fluid.solver_counts();
+    t.krylov_per_solve = double(c.krylov_iterations - fluid_before.krylov_iterations) /
+                         std::max(1L, c.krylov_solves - fluid_before.krylov_solves);
+    t.solves_per_step = double(c.krylov_solves - fluid_before.krylov_solves + c.direct_solves - fluid_before.direct_solves) / steps;
+    t.factorisations = double(c.factorisations - fluid_before.factorisations);
+  } else {
     const ConstrainedSolverCounts& c = fsi.linear_solver_counts();
+    t.solves_per_step = double(c.krylov_solves - before.krylov_solves) / steps;
     t.krylov_per_solve = double(c.krylov_iterations - before.krylov_iterations) /
                          std::max(1L, c.krylov_solves - before.krylov_solves);
     t.factorisations = double(c.factorisations - before.factorisations);
-    t.column_solves_per_step = double(c.column_solves - before.column_solves) / double(last_step - first_step + 1);
+    t.column_solves_per_step = double(c.column_solves - before.column_solves) / steps;
   }
   return t;
 }
@@ -98,16 +108,17 @@ int main(int argc, char** argv) {
   std::printf("h = 1/%d%s (%d vertices), refactorisation interval %d, steps %d..%d, mean per step\n", n,
               r > 1.0 ? (", Gmsh, cells h/" + std::to_string(r) + " in the sweep").c_str() : "", mesh.num_vertices(),
               interval, first_step, last_step);
-  std::printf("| variant | step [ms] | / fluid-only | mean iterations | max iterations | GMRES per solve | factorisations | column solves per step |\n|---|---|---|---|---|---|---|---|\n");
+  std::printf("| variant | step [ms] | / fluid-only | coupling iterations (mean, max) | solves per step | GMRES per solve | factorisations | sparse column solves per step |\n|---|---|---|---|---|---|---|---|\n");
   const Timing fluid = run(mesh, interval, 0, CouplingParams::Acceleration::aitken, 0);
-  std::printf("| fluid only | %.2f | 1.00 | - | - | | | |\n", fluid.mean_ms);
   const Timing direct = run(mesh, 1, 0, CouplingParams::Acceleration::aitken, 0);
-  std::printf("| fluid only, fresh LU every step | %.2f | %.2f | - | - | | | |\n", direct.mean_ms, direct.mean_ms / fluid.mean_ms);
   const auto row = [&](const char* name, const Timing& t) {
-    std::printf("| %s | %.2f | %.2f | %.2f | %d | %.2f | %.0f | %.1f |\n", name, t.mean_ms, t.mean_ms / fluid.mean_ms,
-                t.mean_iterations, t.max_iterations, t.krylov_per_solve, t.factorisations, t.column_solves_per_step);
+    std::printf("| %s | %.2f | %.2f | %.2f, %d | %.2f | %.2f | %.0f | %.1f |\n", name, t.mean_ms, t.mean_ms / fluid.mean_ms,
+                t.mean_iterations, t.max_iterations, t.solves_per_step, t.krylov_per_solve, t.factorisations,
+                t.column_solves_per_step);
     std::fflush(stdout);
   };
+  row("fluid only", fluid);
+  row("fluid only, fresh LU every step", direct);
   const auto aitken = CouplingParams::Acceleration::aitken;
   const std::string only = argc > 3 ? argv[3] : "";
   const bool all = only == "all";

@@ -6,12 +6,20 @@
 namespace engine {
 
 KrylovResult gmres(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
-                   const Preconditioner& preconditioner, double tolerance, int max_iterations) {
+                   const Preconditioner& preconditioner, double tolerance, int max_iterations, bool from_guess) {
   KrylovResult result;
   const Eigen::Index n = b.size();
-  x = Eigen::VectorXd::Zero(n);
+  if (!from_guess || x.size() != n) x = Eigen::VectorXd::Zero(n);
   const double b_norm = b.norm();
   if (b_norm == 0.0) {
+    x.setZero();
+    result.converged = true;
+    return result;
+  }
+  const Eigen::VectorXd r0 = from_guess ? Eigen::VectorXd(b - a * x) : b;
+  const double r0_norm = r0.norm();
+  result.relative_residual = r0_norm / b_norm;
+  if (result.relative_residual <= tolerance) {
     result.converged = true;
     return result;
   }
@@ -19,8 +27,8 @@ KrylovResult gmres(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::Vecto
   std::vector<Eigen::VectorXd> v(m + 1), z(m);  // Arnoldi basis and preconditioned directions
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(m + 1, m);
   Eigen::VectorXd cs = Eigen::VectorXd::Zero(m), sn = Eigen::VectorXd::Zero(m), g = Eigen::VectorXd::Zero(m + 1);
-  v[0] = b / b_norm;
-  g[0] = b_norm;
+  v[0] = r0 / r0_norm;
+  g[0] = r0_norm;
   int k = 0;
   for (; k < m; ++k) {
     preconditioner(v[k], z[k]);
@@ -50,7 +58,7 @@ KrylovResult gmres(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::Vecto
     }
     v[k + 1] = w / w_norm;
   }
-  // Back substitution for y in H y = g, then x = Z y.
+  // Back substitution for y in H y = g, then x = x_0 + Z y.
   Eigen::VectorXd y = h.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(g.head(k));
   for (int i = 0; i < k; ++i) x += y[i] * z[i];
   result.iterations = k;

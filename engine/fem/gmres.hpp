@@ -17,9 +17,12 @@ struct KrylovResult {
 
 using Preconditioner = std::function<void(const Eigen::VectorXd& r, Eigen::VectorXd& z)>;  // z = M^{-1} r
 
-// Solves A x = b from x = 0 until |b - A x| <= tolerance |b| or max_iterations.
+// Solves A x = b until |b - A x| <= tolerance |b| or max_iterations: from x = 0, or, with
+// `from_guess`, from the x passed in when it has b's size (a warm start from the solution of a
+// neighbouring system: the previous coupling iteration's or time step's).
 KrylovResult gmres(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
-                   const Preconditioner& preconditioner, double tolerance, int max_iterations);
+                   const Preconditioner& preconditioner, double tolerance, int max_iterations,
+                   bool from_guess = false);
 
 // Classical iterative refinement of a direct solve: x += M^{-1}(b - A x) until
 // |b - A x| <= tolerance |b| or max_steps. A plain LU solve of the augmented (u, p, λ) system,

@@ -63,18 +63,44 @@ void UmfpackLu::factorise(const SparseMatrix& a) {
                                 ? "UMFPACK: the fluid matrix is singular (do the boundary conditions fix the velocity?)"
                                 : "UMFPACK numeric factorisation failed (status " + std::to_string(status) + ")");
   }
+  const int n = static_cast<int>(a.rows());
+  row_scale_.resize(n);
+  int do_recip = 0;
+  umfpack_di_get_numeric(nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, &do_recip,
+                         row_scale_.data(), numeric_);
+  if (!do_recip)
+    for (double& s : row_scale_) s = 1.0 / s;
 }
 
-void UmfpackLu::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+void UmfpackLu::solve_system(int sys, const double* b, double* x) const {
   if (!numeric_) throw LinearSolverError("UMFPACK solve before any factorisation");
-  x.resize(b.size());
   double control[UMFPACK_CONTROL];
   std::copy(control_, control_ + UMFPACK_CONTROL, control);
   control[UMFPACK_IRSTEP] = 0;  // plain LU solve: exact for factorised_, a preconditioner otherwise
+  const std::size_t n = static_cast<std::size_t>(factorised_.rows());
+  wi_.resize(n);
+  w_.resize(5 * n);
   double info[UMFPACK_INFO];
-  const int status = umfpack_di_solve(UMFPACK_A, factorised_.outerIndexPtr(), factorised_.innerIndexPtr(),
-                                      factorised_.valuePtr(), x.data(), b.data(), numeric_, control, info);
+  const int status = umfpack_di_wsolve(sys, factorised_.outerIndexPtr(), factorised_.innerIndexPtr(),
+                                       factorised_.valuePtr(), x, b, numeric_, control, info, wi_.data(), w_.data());
   if (status != UMFPACK_OK) throw LinearSolverError("UMFPACK solve failed (status " + std::to_string(status) + ")");
+}
+
+void UmfpackLu::solve_lower(const Eigen::VectorXd& b, Eigen::VectorXd& t) const {
+  const Eigen::VectorXd scaled = b.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(row_scale_.data(), b.size()));
+  t.resize(b.size());
+  solve_system(UMFPACK_Pt_L, scaled.data(), t.data());
+}
+
+void UmfpackLu::solve_upper(const Eigen::VectorXd& t, Eigen::VectorXd& x) const {
+  x.resize(t.size());
+  solve_system(UMFPACK_U_Qt, t.data(), x.data());
+}
+
+void UmfpackLu::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+  if (b.size() != factorised_.rows()) throw LinearSolverError("UMFPACK solve with a right-hand side of another size");
+  x.resize(b.size());
+  solve_system(UMFPACK_A, b.data(), x.data());
 }
 
 }  // namespace engine

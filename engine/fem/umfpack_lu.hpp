@@ -4,6 +4,7 @@
 // the pattern changes (the augmented system of a moving surface). The factorised matrix is kept,
 // so the factors stay usable as a preconditioner after the caller's matrix has changed.
 #include <Eigen/Core>
+#include <vector>
 
 #include "engine/fem/block_pattern.hpp"
 
@@ -23,7 +24,14 @@ class UmfpackLu {
   // x = (LU)^{-1} b with the last factorisation, without iterative refinement, so it is an exact
   // solve for the factorised matrix and a preconditioner for a later one.
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+  // The two halves of solve(), with A^{-1} = Q U^{-1} L^{-1} P R (lu_factors.hpp):
+  // t = L^{-1} P R b, then x = Q U^{-1} t; a border can act on t between them.
+  void solve_lower(const Eigen::VectorXd& b, Eigen::VectorXd& t) const;
+  void solve_upper(const Eigen::VectorXd& t, Eigen::VectorXd& x) const;
   bool factorised() const { return numeric_ != nullptr; }
+  void* numeric() const { return numeric_; }  // for LuFactors' extraction
+  // R as a multiplier per row (UMFPACK stores it as a divisor or a multiplier).
+  const std::vector<double>& row_scale() const { return row_scale_; }
   // Drops the factors and the symbolic analysis: the next factorise() starts from scratch, as in
   // a fresh object (a checkpoint refresh, so a restarted run and an uninterrupted one factorise
   // the same matrix with the same analysis).
@@ -37,6 +45,10 @@ class UmfpackLu {
   void* symbolic_ = nullptr;
   void* numeric_ = nullptr;
   double control_[20];  // UMFPACK_CONTROL
+  std::vector<double> row_scale_;
+  mutable std::vector<int> wi_;       // umfpack_di_wsolve's workspaces: no allocation per solve
+  mutable std::vector<double> w_;
+  void solve_system(int sys, const double* b, double* x) const;
   long symbolic_analyses_ = 0;
 };
 

@@ -23,6 +23,9 @@ struct LinearSolverParams {
   int refactorisation_interval = 10;  // measured 3.4x faster than 1 at equal results (docs/performance.md)
   double krylov_tolerance = 1e-12;  // on |b - A x| / |b|
   int max_krylov_iterations = 30;
+  // The augmented solves start GMRES from the last solution of the same kind (the previous
+  // coupling iteration's or step's), not from zero (docs/performance.md, "FSI step").
+  bool warm_start = true;
 };
 
 struct FluidParams {

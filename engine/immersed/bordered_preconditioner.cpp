@@ -8,94 +8,139 @@ namespace engine {
 
 void BorderedPreconditioner::factorise_fluid(const SparseMatrix& fluid_matrix) {
   lu_.factorise(fluid_matrix);
+  factors_ = std::make_unique<LuFactors>(lu_);
   n_ = static_cast<int>(fluid_matrix.rows());
-  slot_of_row_.clear();
-  used_slots_ = 0;
+  lower_.clear();
+  upper_.clear();
+  inverse_block_.resize(0, 0);
+  scatter_.assign(n_, 0.0);
 }
 
 void BorderedPreconditioner::reset() {
   lu_.reset();
-  slot_of_row_.clear();
-  used_slots_ = 0;
-  g_.resize(0, 0);
+  factors_.reset();
+  lower_.clear();
+  upper_.clear();
+  inverse_block_.resize(0, 0);
   n_ = 0;
 }
 
-int BorderedPreconditioner::slot_of(int fluid_row) {
-  if (const auto found = slot_of_row_.find(fluid_row); found != slot_of_row_.end()) return found->second;
-  if (g_.rows() != n_ || used_slots_ == g_.cols()) g_.conservativeResize(n_, std::max<Eigen::Index>(64, 2 * g_.cols()));
-  Eigen::VectorXd unit = Eigen::VectorXd::Zero(n_), solution;
-  unit[fluid_row] = 1.0;
-  lu_.solve(unit, solution);
-  g_.col(used_slots_) = solution;
+void BorderedPreconditioner::grow_inverse_block() {
+  const Eigen::Index rows = static_cast<Eigen::Index>(upper_.vectors.size());
+  const Eigen::Index cols = static_cast<Eigen::Index>(lower_.vectors.size());
+  if (rows <= inverse_block_.rows() && cols <= inverse_block_.cols()) return;
+  inverse_block_.conservativeResize(std::max(inverse_block_.rows(), std::max<Eigen::Index>(64, 2 * rows)),
+                                    std::max(inverse_block_.cols(), std::max<Eigen::Index>(64, 2 * cols)));
+}
+
+int BorderedPreconditioner::lower_slot(int fluid_row) {
+  if (const auto found = lower_.slot_of.find(fluid_row); found != lower_.slot_of.end()) return found->second;
+  const int slot = static_cast<int>(lower_.vectors.size());
+  lower_.vectors.push_back(factors_->lower_column(fluid_row));
+  lower_.slot_of[fluid_row] = slot;
   ++column_solves_;
-  slot_of_row_[fluid_row] = used_slots_;
-  return used_slots_++;
+  grow_inverse_block();
+  // G(i, slot) = w_i . v_slot for every cached w_i: scatter v once, walk each w.
+  const SparseVector& v = lower_.vectors.back();
+  for (std::size_t k = 0; k < v.index.size(); ++k) scatter_[v.index[k]] = v.value[k];
+  for (std::size_t i = 0; i < upper_.vectors.size(); ++i) inverse_block_(static_cast<Eigen::Index>(i), slot) = upper_.vectors[i].dot(scatter_.data());
+  for (int index : v.index) scatter_[index] = 0.0;
+  return slot;
+}
+
+int BorderedPreconditioner::upper_slot(int fluid_column) {
+  if (const auto found = upper_.slot_of.find(fluid_column); found != upper_.slot_of.end()) return found->second;
+  const int slot = static_cast<int>(upper_.vectors.size());
+  upper_.vectors.push_back(factors_->upper_row(fluid_column));
+  upper_.slot_of[fluid_column] = slot;
+  ++column_solves_;
+  grow_inverse_block();
+  const SparseVector& w = upper_.vectors.back();
+  for (std::size_t k = 0; k < w.index.size(); ++k) scatter_[w.index[k]] = w.value[k];
+  for (std::size_t j = 0; j < lower_.vectors.size(); ++j) inverse_block_(slot, static_cast<Eigen::Index>(j)) = lower_.vectors[j].dot(scatter_.data());
+  for (int index : w.index) scatter_[index] = 0.0;
+  return slot;
 }
 
 void BorderedPreconditioner::set_border(const SparseMatrix& augmented) {
   if (!lu_.factorised()) throw LinearSolverError("bordered solve before the fluid block is factorised");
   const int m = static_cast<int>(augmented.rows()) - n_;
-  b_entries_.clear();
-  c_rows_.assign(m, {});
-  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(m, m);
   const int* outer = augmented.outerIndexPtr();
   const int* inner = augmented.innerIndexPtr();
   const double* values = augmented.valuePtr();
+
+  // C: the entries below the fluid block in the fluid columns; its distinct columns ascending.
+  c_columns_.clear();
   for (int j = 0; j < n_; ++j)
     for (int p = outer[j]; p < outer[j + 1]; ++p)
-      if (inner[p] >= n_) c_rows_[inner[p] - n_].push_back({j, values[p]});
+      if (inner[p] >= n_) {
+        c_columns_.push_back(j);
+        break;
+      }
+  c_dense_ = Eigen::MatrixXd::Zero(m, static_cast<Eigen::Index>(c_columns_.size()));
+  for (std::size_t k = 0; k < c_columns_.size(); ++k)
+    for (int p = outer[c_columns_[k]]; p < outer[c_columns_[k] + 1]; ++p)
+      if (inner[p] >= n_) c_dense_(inner[p] - n_, static_cast<Eigen::Index>(k)) += values[p];
+
+  // B (fluid rows of the border columns) and D; B's distinct rows ascending.
+  d_ = Eigen::MatrixXd::Zero(m, m);
+  b_rows_.clear();
   for (int j = n_; j < n_ + m; ++j)
     for (int p = outer[j]; p < outer[j + 1]; ++p) {
       if (inner[p] < n_)
-        b_entries_.push_back({inner[p], j - n_, values[p]});
+        b_rows_.push_back(inner[p]);
       else
-        d(inner[p] - n_, j - n_) += values[p];
+        d_(inner[p] - n_, j - n_) += values[p];
     }
-
-  // The distinct fluid rows of B, ascending: the same border gives the same arithmetic whatever
-  // the cache holds (restart bit-identity).
-  std::sort(b_entries_.begin(), b_entries_.end(),
-            [](const Entry& a, const Entry& b) { return a.row != b.row ? a.row < b.row : a.column < b.column; });
-  b_rows_.clear();
-  for (const Entry& e : b_entries_)
-    if (b_rows_.empty() || b_rows_.back() != e.row) b_rows_.push_back(e.row);
-  const int r = static_cast<int>(b_rows_.size());
-  b_dense_ = Eigen::MatrixXd::Zero(r, m);
-  for (std::size_t e = 0, k = 0; e < b_entries_.size(); ++e) {
-    while (b_rows_[k] != b_entries_[e].row) ++k;
-    b_dense_(static_cast<Eigen::Index>(k), b_entries_[e].column) += b_entries_[e].value;
-  }
-
-  // Keep only the columns this border uses once the cache holds twice as many (bounded memory).
-  if (used_slots_ > 2 * r + 64) {
-    std::unordered_map<int, int> kept;
-    Eigen::MatrixXd compact(n_, std::max(64, 2 * r));
-    int next = 0;
-    for (int row : b_rows_)
-      if (const auto found = slot_of_row_.find(row); found != slot_of_row_.end()) {
-        compact.col(next) = g_.col(found->second);
-        kept[row] = next++;
+  std::sort(b_rows_.begin(), b_rows_.end());
+  b_rows_.erase(std::unique(b_rows_.begin(), b_rows_.end()), b_rows_.end());
+  b_dense_ = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(b_rows_.size()), m);
+  for (int j = n_; j < n_ + m; ++j)
+    for (int p = outer[j]; p < outer[j + 1]; ++p)
+      if (inner[p] < n_) {
+        const auto k = std::lower_bound(b_rows_.begin(), b_rows_.end(), inner[p]) - b_rows_.begin();
+        b_dense_(k, j - n_) += values[p];
       }
-    g_ = std::move(compact);
-    slot_of_row_ = std::move(kept);
-    used_slots_ = next;
-  }
-  b_slots_.resize(r);
-  for (int k = 0; k < r; ++k) b_slots_[k] = slot_of(b_rows_[k]);
 
-  // S = D - C A_f^{-1} B = D - (C G_R) B_R.
-  Eigen::MatrixXd cg(m, r);
-  for (int k = 0; k < r; ++k) {
-    const auto g = g_.col(b_slots_[k]);
-    for (int i = 0; i < m; ++i) {
-      double sum = 0.0;
-      for (const auto& [c, value] : c_rows_[i]) sum += value * g[c];
-      cg(i, k) = sum;
+  // Keep only what this border uses once a side caches twice as much (bounded memory and cost:
+  // each new vector is dotted with every cached one of the other side).
+  const auto compact = [&](Side& side, const std::vector<int>& dofs, bool rows_of_block) {
+    if (side.vectors.size() <= 2 * dofs.size() + 64) return;
+    Side kept;
+    std::vector<int> old_slots;
+    for (int dof : dofs)
+      if (const auto found = side.slot_of.find(dof); found != side.slot_of.end()) {
+        kept.slot_of[dof] = static_cast<int>(kept.vectors.size());
+        kept.vectors.push_back(std::move(side.vectors[found->second]));
+        old_slots.push_back(found->second);
+      }
+    Eigen::MatrixXd block(rows_of_block ? std::max<Eigen::Index>(64, 2 * old_slots.size()) : inverse_block_.rows(),
+                          rows_of_block ? inverse_block_.cols() : std::max<Eigen::Index>(64, 2 * old_slots.size()));
+    for (std::size_t s = 0; s < old_slots.size(); ++s) {
+      if (rows_of_block)
+        block.row(static_cast<Eigen::Index>(s)) = inverse_block_.row(old_slots[s]);
+      else
+        block.col(static_cast<Eigen::Index>(s)) = inverse_block_.col(old_slots[s]);
     }
-  }
-  d.noalias() -= cg * b_dense_;
-  schur_.compute(d);
+    inverse_block_ = std::move(block);
+    side = std::move(kept);
+  };
+  compact(upper_, c_columns_, true);
+  compact(lower_, b_rows_, false);
+
+  b_slots_.resize(b_rows_.size());
+  for (std::size_t k = 0; k < b_rows_.size(); ++k) b_slots_[k] = lower_slot(b_rows_[k]);
+  c_slots_.resize(c_columns_.size());
+  for (std::size_t k = 0; k < c_columns_.size(); ++k) c_slots_[k] = upper_slot(c_columns_[k]);
+
+  // S = D - C_R G B_R.
+  Eigen::MatrixXd g(c_slots_.size(), b_slots_.size());
+  for (std::size_t j = 0; j < b_slots_.size(); ++j)
+    for (std::size_t i = 0; i < c_slots_.size(); ++i)
+      g(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = inverse_block_(c_slots_[i], b_slots_[j]);
+  Eigen::MatrixXd s = d_;
+  s.noalias() -= c_dense_ * (g * b_dense_);
+  schur_.compute(s);
   // PartialPivLU does not report singularity: a vanishing pivot leaves a zero or Inf/NaN in the
   // factors (the embedded surface's conditioning check guards the multiplier block before this).
   if (m > 0 && (!schur_.matrixLU().allFinite() || (schur_.matrixLU().diagonal().array() == 0.0).any()))
@@ -105,20 +150,23 @@ void BorderedPreconditioner::set_border(const SparseMatrix& augmented) {
 void BorderedPreconditioner::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
   const int m = static_cast<int>(r.size()) - n_;
   z.resize(r.size());
-  Eigen::VectorXd y;
-  lu_.solve(r.head(n_), y);
-  if (m == 0) {
-    z = y;
-    return;
+  Eigen::VectorXd t, x;
+  lu_.solve_lower(r.head(n_), t);
+  if (m > 0) {
+    // (C A_f^{-1} f)_i = sum_c C(i, c) w_c . t
+    Eigen::VectorXd ct(static_cast<Eigen::Index>(c_slots_.size()));
+    for (std::size_t k = 0; k < c_slots_.size(); ++k) ct[static_cast<Eigen::Index>(k)] = upper_.vectors[c_slots_[k]].dot(t.data());
+    const Eigen::VectorXd y = schur_.solve(r.tail(m) - c_dense_ * ct);
+    const Eigen::VectorXd by = b_dense_ * y;
+    for (std::size_t k = 0; k < b_slots_.size(); ++k) {
+      const SparseVector& v = lower_.vectors[b_slots_[k]];
+      const double weight = by[static_cast<Eigen::Index>(k)];
+      for (std::size_t q = 0; q < v.index.size(); ++q) t[v.index[q]] -= weight * v.value[q];
+    }
+    z.tail(m) = y;
   }
-  Eigen::VectorXd t = r.tail(m);
-  for (int i = 0; i < m; ++i)
-    for (const auto& [c, value] : c_rows_[i]) t[i] -= value * y[c];
-  const Eigen::VectorXd z2 = schur_.solve(t);
-  const Eigen::VectorXd w = b_dense_ * z2;
-  for (std::size_t k = 0; k < b_slots_.size(); ++k) y.noalias() -= w[static_cast<Eigen::Index>(k)] * g_.col(b_slots_[k]);
-  z.head(n_) = y;
-  z.tail(m) = z2;
+  lu_.solve_upper(t, x);
+  z.head(n_) = x;
 }
 
 }  // namespace engine

@@ -132,19 +132,23 @@ Eigen::VectorXd ConstrainedSolver::rhs_of(const Eigen::VectorXd& fluid_rhs, cons
   return rhs;
 }
 
-Eigen::VectorXd ConstrainedSolver::solve_augmented(const Eigen::VectorXd& rhs) {
+Eigen::VectorXd ConstrainedSolver::solve_augmented(const Eigen::VectorXd& rhs, int sequence) {
   const auto start = Clock::now();
-  Eigen::VectorXd x = method_ == AugmentedSolve::bordered ? solve_bordered(rhs) : solve_monolithic(rhs);
+  Eigen::VectorXd& last = last_solutions_.at(static_cast<std::size_t>(sequence));
+  Eigen::VectorXd x = params_.warm_start && last.size() == rhs.size() ? last : Eigen::VectorXd();
+  x = method_ == AugmentedSolve::bordered ? solve_bordered(rhs, x) : solve_monolithic(rhs, x);
+  last = x;
   counts_.solve_seconds += seconds_since(start);  // a fallback's factorisation included
   return x;
 }
 
-Eigen::VectorXd ConstrainedSolver::solve_bordered(const Eigen::VectorXd& rhs) {
-  Eigen::VectorXd x;
+Eigen::VectorXd ConstrainedSolver::solve_bordered(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
   const auto preconditioner = [this](const Eigen::VectorXd& v, Eigen::VectorXd& z) { border_.apply(v, z); };
+  const Eigen::VectorXd guess = x;
   for (int attempt = 0; attempt < 2; ++attempt) {
-    const KrylovResult r =
-        gmres(augmented_, rhs, x, preconditioner, params_.krylov_tolerance, params_.max_krylov_iterations);
+    if (attempt == 1) x = guess;
+    const KrylovResult r = gmres(augmented_, rhs, x, preconditioner, params_.krylov_tolerance,
+                                 params_.max_krylov_iterations, x.size() == rhs.size());
     ++counts_.krylov_solves;
     counts_.krylov_iterations += r.iterations;
     if (r.converged) return x;
@@ -160,12 +164,11 @@ Eigen::VectorXd ConstrainedSolver::solve_bordered(const Eigen::VectorXd& rhs) {
   return x;
 }
 
-Eigen::VectorXd ConstrainedSolver::solve_monolithic(const Eigen::VectorXd& rhs) {
-  Eigen::VectorXd x;
+Eigen::VectorXd ConstrainedSolver::solve_monolithic(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
   if (!factorisation_is_current_) {
     const KrylovResult r =
         gmres(augmented_, rhs, x, [this](const Eigen::VectorXd& v, Eigen::VectorXd& z) { lu_.solve(v, z); },
-              params_.krylov_tolerance, params_.max_krylov_iterations);
+              params_.krylov_tolerance, params_.max_krylov_iterations, x.size() == rhs.size());
     ++counts_.krylov_solves;
     counts_.krylov_iterations += r.iterations;
     if (r.converged) return x;
@@ -217,6 +220,7 @@ void ConstrainedSolver::request_refactorisation() {
   factorised_enriched_vertices_.clear();
   factorised_points_.clear();
   factorisation_is_current_ = false;
+  for (auto& last : last_solutions_) last.resize(0);  // a restarted run has none either
 }
 
 const ConstrainedSolverCounts& ConstrainedSolver::counts() const {

@@ -18,6 +18,7 @@
 //   when no factorisation exists, when the enriched unknowns changed, or when GMRES fails;
 //   otherwise GMRES preconditioned with the last factorisation solves it.
 #include <Eigen/Core>
+#include <array>
 
 #include "engine/fem/umfpack_lu.hpp"
 #include "engine/immersed/bordered_preconditioner.hpp"
@@ -72,7 +73,9 @@ class ConstrainedSolver {
   void prepare(const FluidSolver& fluid, const SurfaceInterpolation& k, Refactorise refactorise,
                const PressureEnrichment* enrichment = nullptr);
   Eigen::VectorXd rhs_of(const Eigen::VectorXd& fluid_rhs, const Eigen::VectorXd& surface_velocity) const;
-  Eigen::VectorXd solve_augmented(const Eigen::VectorXd& rhs);
+  // `sequence` names a kind of right-hand side (0: the step's, 1: the geometry-explicit unit
+  // motion's); GMRES starts from the last solution of the same sequence (params.warm_start).
+  Eigen::VectorXd solve_augmented(const Eigen::VectorXd& rhs, int sequence = 0);
   ConstrainedSolution split(const FluidSolver& fluid, const SurfaceInterpolation& k, const Eigen::VectorXd& x,
                             const PressureEnrichment* enrichment = nullptr) const;
 
@@ -83,8 +86,9 @@ class ConstrainedSolver {
 
  private:
   void build(const FluidSolver& fluid, const SurfaceInterpolation& k, const PressureEnrichment* enrichment);
-  Eigen::VectorXd solve_bordered(const Eigen::VectorXd& rhs);
-  Eigen::VectorXd solve_monolithic(const Eigen::VectorXd& rhs);
+  Eigen::VectorXd solve_bordered(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
+  Eigen::VectorXd solve_monolithic(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
+  std::array<Eigen::VectorXd, 2> last_solutions_;  // per sequence: the warm starts
   LinearSolverParams params_;
   AugmentedSolve method_;
   BorderedPreconditioner border_;

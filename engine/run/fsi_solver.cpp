@@ -113,7 +113,7 @@ void FsiSolver::step_geometry_explicit(double t_new, double dt, Refactorise refa
   StructureState unit = kinematics;
   unit.velocities = Eigen::VectorXd::Ones(1);
   const Eigen::VectorXd x1 = constrained_.solve_augmented(
-      constrained_.rhs_of(Eigen::VectorXd::Zero(fluid_.rhs().size()), surface_velocity(unit, e.interpolation)));
+      constrained_.rhs_of(Eigen::VectorXd::Zero(fluid_.rhs().size()), surface_velocity(unit, e.interpolation)), 1);
   const StructureLoad m0 = load_of(e.interpolation, x0.tail(m));
   const StructureLoad m1 = load_of(e.interpolation, x1.tail(m));
   // The structure answers each load; with M(ω) = M0 + ω M1 the exact fixed point of the scalar
