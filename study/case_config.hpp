@@ -73,10 +73,12 @@ struct ValveConfig {
 
 enum class CouplingSchemeKind { implicit, geometry_explicit };
 enum class AccelerationKind { aitken, constant };
+enum class AugmentedSolveKind { bordered, monolithic };
 
 struct CouplingConfig {
   CouplingSchemeKind scheme{};
   AccelerationKind acceleration{};
+  AugmentedSolveKind augmented_solve{};  // the linear algebra of the (u, p, e, λ) system
   double relaxation{};          // initial (Aitken) or fixed (constant) relaxation
   double tolerance{};           // relative fixed-point tolerance on ω [1]
   double absolute_tolerance{};  // [rad/s]

@@ -89,6 +89,8 @@ engine::FsiParams coupling_of(const CaseConfig& c) {
   p.coupling.max_iterations = k.max_iterations;
   p.coupling.acceleration = k.acceleration == AccelerationKind::aitken ? engine::CouplingParams::Acceleration::aitken
                                                                        : engine::CouplingParams::Acceleration::constant;
+  p.augmented_solve = k.augmented_solve == AugmentedSolveKind::bordered ? engine::AugmentedSolve::bordered
+                                                                        : engine::AugmentedSolve::monolithic;
   p.coupling.constant_relaxation = k.relaxation;
   p.coupling.aitken.initial_relaxation = k.relaxation;
   p.enrichment.jump = c.surface.pressure_jump == PressureJumpKind::heaviside ? engine::PressureJump::heaviside

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "study/protocol.hpp"
+#include "study/to_engine.hpp"
 
 namespace {
 
@@ -183,7 +184,7 @@ TEST(ShippedProtocol, RoundTripOfEveryCase) {
 TEST(Resolve, EveryKeyPresent) {
   const json j = study::to_json(study::default_config());
   const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 6},     {"fluid", 6},   {"inlet", 12},
-                                                       {"valve", 11},   {"coupling", 6}, {"surface", 2}, {"time", 6},
+                                                       {"valve", 11},   {"coupling", 7}, {"surface", 2}, {"time", 6},
                                                        {"sections", 5}, {"output", 2},   {"limits", 2},
                                                        {"uncertainty", 3}, {"reference", 2}};
   EXPECT_EQ(j.size(), 13u);
@@ -588,6 +589,8 @@ TEST(ProtocolErrors, CouplingAndTime) {
   EXPECT_ERROR(one_case({{"coupling", {{"tolerance", 0}}}}), "cases[0].coupling.tolerance = 0: must lie in (0, 1)");
   EXPECT_ERROR(one_case({{"coupling", {{"absolute_tolerance", -1e-8}}}}), "cases[0].coupling.absolute_tolerance = -1e-08: must be positive");
   EXPECT_ERROR(one_case({{"coupling", {{"max_iterations", 0}}}}), "cases[0].coupling.max_iterations = 0: must lie in [1, 10000]");
+  EXPECT_ERROR(one_case({{"coupling", {{"augmented_solve", "cg"}}}}),
+               "cases[0].coupling.augmented_solve = \"cg\": must be one of \"monolithic\", \"bordered\"");
   EXPECT_ERROR(one_case({{"coupling", {{"acceleration", "anderson"}}}}),
                "cases[0].coupling.acceleration = \"anderson\": must be one of \"aitken\", \"constant\"");
   EXPECT_ERROR(one_case({{"time", {{"dt", 0.2}}}}), "cases[0].time.dt = 0.2: must lie in (0, 0.1]");
@@ -789,4 +792,13 @@ TEST(ProtocolErrors, AortaFlowInletAndPeriodicity) {
                "cases[0].time.min_cycles = 6: must be at most time.cycles (5)");
   EXPECT_ERROR(one_case({{"inlet", {{"kind", "constant"}}}, {"time", {{"t_end", 1.0}, {"periodicity", 0.01}}}}),
                "cases[0].time.periodicity = 0.01: must be 0 unless the run is transient with a periodic inlet");
+}
+
+// coupling.augmented_solve reaches the engine: the monolithic LU by default, the bordered solve
+// when asked (docs/numerics.md, "Two ways to solve the augmented system").
+TEST(Resolve, TheAugmentedSolveReachesTheEngine) {
+  const auto by_default = study::config_from_json(json::object(), "x");
+  EXPECT_EQ(study::to_case_input(by_default, {}).coupling.augmented_solve, engine::AugmentedSolve::monolithic);
+  const auto bordered = study::config_from_json({{"coupling", {{"augmented_solve", "bordered"}}}}, "x");
+  EXPECT_EQ(study::to_case_input(bordered, {}).coupling.augmented_solve, engine::AugmentedSolve::bordered);
 }
