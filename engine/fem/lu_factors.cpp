@@ -22,11 +22,10 @@ LuFactors::LuFactors(const UmfpackLu& lu) {
   SparseMatrix lower_t(n, n), upper(n, n);
   lower_t.resizeNonZeros(lnz);
   upper.resizeNonZeros(unz);
-  std::vector<int> p(n), q(n);
-  int do_recip = 0;
+  std::vector<int> p(n), q(n);  // the row scale R is UmfpackLu's (row_scale)
   const int status = umfpack_di_get_numeric(lower_t.outerIndexPtr(), lower_t.innerIndexPtr(), lower_t.valuePtr(),
                                             upper.outerIndexPtr(), upper.innerIndexPtr(), upper.valuePtr(), p.data(),
-                                            q.data(), nullptr, &do_recip, nullptr, numeric);
+                                            q.data(), nullptr, nullptr, nullptr, numeric);
   if (status != UMFPACK_OK) throw LinearSolverError("UMFPACK: the factors could not be copied (status " + std::to_string(status) + ")");
   lower_ = lower_t.transpose();  // rows sorted: the unit diagonal comes first in each column
   upper_transposed_ = upper.transpose();

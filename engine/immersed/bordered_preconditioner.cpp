@@ -33,33 +33,36 @@ void BorderedPreconditioner::grow_inverse_block() {
                                     std::max(inverse_block_.cols(), std::max<Eigen::Index>(64, 2 * cols)));
 }
 
-int BorderedPreconditioner::lower_slot(int fluid_row) {
-  if (const auto found = lower_.slot_of.find(fluid_row); found != lower_.slot_of.end()) return found->second;
-  const int slot = static_cast<int>(lower_.vectors.size());
-  lower_.vectors.push_back(factors_->lower_column(fluid_row));
-  lower_.slot_of[fluid_row] = slot;
+int BorderedPreconditioner::add_slot(Side& side, int dof, SparseVector vector, const Side& other, bool block_row) {
+  const int slot = static_cast<int>(side.vectors.size());
+  side.vectors.push_back(std::move(vector));
+  side.slot_of[dof] = slot;
   ++column_solves_;
   grow_inverse_block();
-  // G(i, slot) = w_i . v_slot for every cached w_i: scatter v once, walk each w.
-  const SparseVector& v = lower_.vectors.back();
-  for (std::size_t k = 0; k < v.index.size(); ++k) scatter_[v.index[k]] = v.value[k];
-  for (std::size_t i = 0; i < upper_.vectors.size(); ++i) inverse_block_(static_cast<Eigen::Index>(i), slot) = upper_.vectors[i].dot(scatter_.data());
-  for (int index : v.index) scatter_[index] = 0.0;
+  // G(w_i, v_j) = w_i . v_j against every cached vector of the other side: scatter the new one
+  // once, walk each of the others.
+  const SparseVector& added = side.vectors.back();
+  for (std::size_t k = 0; k < added.index.size(); ++k) scatter_[added.index[k]] = added.value[k];
+  for (std::size_t o = 0; o < other.vectors.size(); ++o) {
+    const double entry = other.vectors[o].dot(scatter_.data());
+    const auto index = static_cast<Eigen::Index>(o);
+    if (block_row)
+      inverse_block_(slot, index) = entry;
+    else
+      inverse_block_(index, slot) = entry;
+  }
+  for (int index : added.index) scatter_[index] = 0.0;
   return slot;
+}
+
+int BorderedPreconditioner::lower_slot(int fluid_row) {
+  if (const auto found = lower_.slot_of.find(fluid_row); found != lower_.slot_of.end()) return found->second;
+  return add_slot(lower_, fluid_row, factors_->lower_column(fluid_row), upper_, false);
 }
 
 int BorderedPreconditioner::upper_slot(int fluid_column) {
   if (const auto found = upper_.slot_of.find(fluid_column); found != upper_.slot_of.end()) return found->second;
-  const int slot = static_cast<int>(upper_.vectors.size());
-  upper_.vectors.push_back(factors_->upper_row(fluid_column));
-  upper_.slot_of[fluid_column] = slot;
-  ++column_solves_;
-  grow_inverse_block();
-  const SparseVector& w = upper_.vectors.back();
-  for (std::size_t k = 0; k < w.index.size(); ++k) scatter_[w.index[k]] = w.value[k];
-  for (std::size_t j = 0; j < lower_.vectors.size(); ++j) inverse_block_(slot, static_cast<Eigen::Index>(j)) = lower_.vectors[j].dot(scatter_.data());
-  for (int index : w.index) scatter_[index] = 0.0;
-  return slot;
+  return add_slot(upper_, fluid_column, factors_->upper_row(fluid_column), lower_, true);
 }
 
 void BorderedPreconditioner::set_border(const SparseMatrix& augmented) {

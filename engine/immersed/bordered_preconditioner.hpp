@@ -53,6 +53,9 @@ class BorderedPreconditioner {
   };
   int lower_slot(int fluid_row);     // v_r, solved (with its G entries) on first use
   int upper_slot(int fluid_column);  // w_c, likewise
+  // Caches `vector` for `dof` on `side` and fills its row (block_row: upper side) or column of
+  // inverse_block_ against the other side's vectors.
+  int add_slot(Side& side, int dof, SparseVector vector, const Side& other, bool block_row);
   void grow_inverse_block();
 
   UmfpackLu lu_;

@@ -136,13 +136,16 @@ Eigen::VectorXd ConstrainedSolver::solve_augmented(const Eigen::VectorXd& rhs, i
   const auto start = Clock::now();
   Eigen::VectorXd& last = last_solutions_.at(static_cast<std::size_t>(sequence));
   Eigen::VectorXd x = params_.warm_start && last.size() == rhs.size() ? last : Eigen::VectorXd();
-  x = method_ == AugmentedSolve::bordered ? solve_bordered(rhs, x) : solve_monolithic(rhs, x);
+  if (method_ == AugmentedSolve::bordered)
+    solve_bordered(rhs, x);
+  else
+    solve_monolithic(rhs, x);
   last = x;
   counts_.solve_seconds += seconds_since(start);  // a fallback's factorisation included
   return x;
 }
 
-Eigen::VectorXd ConstrainedSolver::solve_bordered(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
+void ConstrainedSolver::solve_bordered(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
   const auto preconditioner = [this](const Eigen::VectorXd& v, Eigen::VectorXd& z) { border_.apply(v, z); };
   const Eigen::VectorXd guess = x;
   for (int attempt = 0; attempt < 2; ++attempt) {
@@ -151,7 +154,7 @@ Eigen::VectorXd ConstrainedSolver::solve_bordered(const Eigen::VectorXd& rhs, Ei
                                  params_.max_krylov_iterations, x.size() == rhs.size());
     ++counts_.krylov_solves;
     counts_.krylov_iterations += r.iterations;
-    if (r.converged) return x;
+    if (r.converged) return;
     if (attempt == 1)
       throw LinearSolverError("bordered solve: GMRES on a fresh fluid factorisation left the relative residual " +
                               std::to_string(r.relative_residual));
@@ -161,17 +164,16 @@ Eigen::VectorXd ConstrainedSolver::solve_bordered(const Eigen::VectorXd& rhs, Ei
     ++counts_.factorisations;
     border_.set_border(augmented_);
   }
-  return x;
 }
 
-Eigen::VectorXd ConstrainedSolver::solve_monolithic(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
+void ConstrainedSolver::solve_monolithic(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
   if (!factorisation_is_current_) {
     const KrylovResult r =
         gmres(augmented_, rhs, x, [this](const Eigen::VectorXd& v, Eigen::VectorXd& z) { lu_.solve(v, z); },
               params_.krylov_tolerance, params_.max_krylov_iterations, x.size() == rhs.size());
     ++counts_.krylov_solves;
     counts_.krylov_iterations += r.iterations;
-    if (r.converged) return x;
+    if (r.converged) return;
     ++counts_.krylov_fallbacks;
     lu_.factorise(augmented_);
     ++counts_.factorisations;
@@ -181,7 +183,6 @@ Eigen::VectorXd ConstrainedSolver::solve_monolithic(const Eigen::VectorXd& rhs, 
   lu_.solve(rhs, x);
   refine(augmented_, rhs, x, [this](const Eigen::VectorXd& v, Eigen::VectorXd& z) { lu_.solve(v, z); },
          params_.krylov_tolerance);
-  return x;
 }
 
 ConstrainedSolution ConstrainedSolver::split(const FluidSolver& fluid, const SurfaceInterpolation& k,

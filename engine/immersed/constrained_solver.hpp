@@ -86,8 +86,9 @@ class ConstrainedSolver {
 
  private:
   void build(const FluidSolver& fluid, const SurfaceInterpolation& k, const PressureEnrichment* enrichment);
-  Eigen::VectorXd solve_bordered(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
-  Eigen::VectorXd solve_monolithic(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
+  // Solve in place: x holds the warm start (or is empty) on entry, the solution on return.
+  void solve_bordered(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
+  void solve_monolithic(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
   std::array<Eigen::VectorXd, 2> last_solutions_;  // per sequence: the warm starts
   LinearSolverParams params_;
   AugmentedSolve method_;
