@@ -85,7 +85,8 @@ Timing run(const Mesh& mesh, int interval, int kind, CouplingParams::Acceleratio
     t.factorisations = double(c.factorisations - fluid_before.factorisations);
   } else {
     const ConstrainedSolverCounts& c = fsi.linear_solver_counts();
-    t.solves_per_step = double(c.krylov_solves - before.krylov_solves) / steps;
+    t.solves_per_step =
+        double(c.krylov_solves - before.krylov_solves + c.direct_solves - before.direct_solves) / steps;
     t.krylov_per_solve = double(c.krylov_iterations - before.krylov_iterations) /
                          std::max(1L, c.krylov_solves - before.krylov_solves);
     t.factorisations = double(c.factorisations - before.factorisations);

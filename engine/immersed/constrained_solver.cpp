@@ -181,6 +181,7 @@ void ConstrainedSolver::solve_monolithic(const Eigen::VectorXd& rhs, Eigen::Vect
     factorised_points_ = prepared_points_;
   }
   lu_.solve(rhs, x);
+  ++counts_.direct_solves;
   refine(augmented_, rhs, x, [this](const Eigen::VectorXd& v, Eigen::VectorXd& z) { lu_.solve(v, z); },
          params_.krylov_tolerance);
 }

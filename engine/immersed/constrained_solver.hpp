@@ -49,7 +49,8 @@ struct ConstrainedSolverCounts {
   long factorisations = 0;      // of the augmented matrix (monolithic) or the fluid block (bordered)
   long column_solves = 0;       // bordered: fluid solves for the Schur complement's columns
   long symbolic_analyses = 0;
-  long krylov_solves = 0;
+  long krylov_solves = 0;       // GMRES solves (a fallback's direct solve is not one)
+  long direct_solves = 0;       // monolithic: solves by the current LU (with iterative refinement)
   long krylov_iterations = 0;
   long krylov_fallbacks = 0;
   double factorisation_seconds = 0;  // factorisations (bordered: with the Schur complements)

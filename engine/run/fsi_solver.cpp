@@ -110,12 +110,20 @@ void FsiSolver::step_geometry_explicit(double t_new, double dt, Refactorise refa
   constrained_.prepare(fluid_, e.interpolation, refactorise, &e.enrichment);
   const int m = 2 * e.interpolation.size();
   const Eigen::VectorXd x0 = constrained_.solve_augmented(constrained_.rhs_of(fluid_.rhs(), Eigen::VectorXd::Zero(m)));
-  StructureState unit = kinematics;
-  unit.velocities = Eigen::VectorXd::Ones(1);
-  const Eigen::VectorXd x1 = constrained_.solve_augmented(
-      constrained_.rhs_of(Eigen::VectorXd::Zero(fluid_.rhs().size()), surface_velocity(unit, e.interpolation)), 1);
   const StructureLoad m0 = load_of(e.interpolation, x0.tail(m));
-  const StructureLoad m1 = load_of(e.interpolation, x1.tail(m));
+  // At rest (ω^n = 0) with M0 holding the leaflet where it is (on a stop, or fixed), the secant
+  // below starts and ends at ω = 0 without reading M1: the unit-motion solve is skipped, and the
+  // result is x0 exactly as before (x0 + 0 x1). It halves the solves of a resting step.
+  const bool rests = omega_n[0] == 0.0 && structure_.trial(m0, t_new, dt).velocities[0] == 0.0;
+  Eigen::VectorXd x1 = Eigen::VectorXd::Zero(x0.size());
+  StructureLoad m1;
+  if (!rests) {
+    StructureState unit = kinematics;
+    unit.velocities = Eigen::VectorXd::Ones(1);
+    x1 = constrained_.solve_augmented(
+        constrained_.rhs_of(Eigen::VectorXd::Zero(fluid_.rhs().size()), surface_velocity(unit, e.interpolation)), 1);
+    m1 = load_of(e.interpolation, x1.tail(m));
+  }
   // The structure answers each load; with M(ω) = M0 + ω M1 the exact fixed point of the scalar
   // mid-point equation is found by the secant method in two evaluations (it is linear in ω
   // unless a stop clamps it, and a clamp gives ω = 0 whatever the load).

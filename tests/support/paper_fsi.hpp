@@ -18,6 +18,7 @@ struct FsiSample {
   double residual_ratio;  // |P_num| / P_visc of the fluid budget
   double viscous;         // P_visc [erg/(s cm)]
   double numerical;       // D_time + D_stab + D_backflow [erg/(s cm)]
+  long augmented_solves;  // solves of the augmented system so far (all steps)
 };
 
 struct PaperFsiOptions {
@@ -62,7 +63,7 @@ inline std::vector<FsiSample> run_paper_fsi(const PaperFsiOptions& o) {
     const auto& e = fluid.energy();
     samples.push_back({t, RigidLeaflet::theta_deg(leaflet.state()), leaflet.tip(leaflet.state()).y(), r.load.moment,
                        pulse(t), r.coupling_iterations, std::abs(e.residual()) / e.viscous_dissipation,
-                       e.viscous_dissipation, e.numerical_dissipation()});
+                       e.viscous_dissipation, e.numerical_dissipation(), fsi.linear_solver_counts().krylov_solves + fsi.linear_solver_counts().direct_solves});
   }
   return samples;
 }

@@ -31,3 +31,30 @@ TEST(FsiGeometryExplicit, FollowsTheImplicitSchemeClosely) {
   EXPECT_NEAR(explicit_.back().theta_deg, 45.0, 1e-9);  // reaches the same stop
   EXPECT_LT(worst_residual, 1e-8);
 }
+
+// A moving step solves twice (the step's right-hand side and the unit motion); a step at rest
+// on a stop, with the moment still holding the leaflet there, needs only the first: ω = 0
+// whatever the unit motion's moment (FsiSolver::step_geometry_explicit).
+TEST(FsiGeometryExplicit, ARestingStepSolvesOnce) {
+  test_support::PaperFsiOptions o;
+  o.t_end = 0.3;
+  o.scheme = engine::CouplingScheme::geometry_explicit;
+  const auto s = test_support::run_paper_fsi(o);
+  int resting = 0, moving = 0;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    const long solves = s[i].augmented_solves - s[i - 1].augmented_solves;
+    const bool on_stop = s[i - 1].theta_deg == 45.0 && s[i].theta_deg == 45.0;
+    const bool in_flight = s[i - 1].theta_deg < 90.0 && s[i].theta_deg > 45.0;
+    if (on_stop) {
+      ++resting;
+      EXPECT_EQ(solves, 1) << "t = " << s[i].t;
+    } else if (in_flight) {
+      ++moving;
+      EXPECT_EQ(solves, 2) << "t = " << s[i].t;
+    }
+  }
+  std::printf("%d resting steps, %d moving steps\n", resting, moving);
+  // The opening takes about 0.2 s of the 0.3 (FollowsTheImplicitSchemeClosely): both kinds occur.
+  EXPECT_GT(resting, 20);
+  EXPECT_GT(moving, 100);
+}
