@@ -1,12 +1,14 @@
 // Benchmark of the FSI step on the paper's Test 1 (h = 1/n, θ_block = 45°, dt = 1e-3): during
-// the opening phase (steps 21..220, the leaflet moves at every step) the mean time of a
-// fluid-only step (tube without valve), an implicit FSI step (Aitken) and a geometry-explicit
-// FSI step, with the mean and max coupling iterations; then the same for constant relaxation.
-// Each FSI variant with the bordered solve (default) and the monolithic one (augmented LU per step).
-// Usage: fsi_step [n=32] [interval=10] [all|bordered|monolithic|both] [cycle|opening] [r=1]
+// the opening phase (steps 21..220: the leaflet opens, then rests on its stop; from step 155 at 1/16)
+// the mean time of a fluid-only step (tube without valve), an implicit FSI step (Aitken) and a
+// geometry-explicit FSI step, with the mean and max coupling iterations; then the same for
+// constant relaxation. Each FSI variant with the bordered solve and the monolithic one (the
+// default: the augmented LU, refactorised in every step in which the leaflet moved).
+// Usage: fsi_step [n=32] [interval=10] [all|bordered|monolithic|both] [cycle|opening|short] [r=1]
 // (refactorisation interval of the linear solver; "all" adds constant relaxation,
 // bordered/monolithic run only that solve; "cycle" times steps 1..800, the whole first cycle with
-// its rest phases on the stops; r > 1: the Gmsh channel with cells h / r in the leaflet's sweep)
+// its rest phases on the stops; "short" times steps 21..60 of the opening, for the fine meshes;
+// r > 1: the Gmsh channel with cells h / r in the leaflet's sweep)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -106,6 +108,7 @@ int main(int argc, char** argv) {
   if (r > 1.0) mp.leaflet_region = LeafletRegion{.hinge = Point(2.0, 1.0), .length = 0.8, .refinement = r};
   const Mesh mesh = make_half_channel(mp);
   if (argc > 4 && std::string(argv[4]) == "cycle") first_step = 1, last_step = 800;
+  if (argc > 4 && std::string(argv[4]) == "short") last_step = 60;
   std::printf("h = 1/%d%s (%d vertices), refactorisation interval %d, steps %d..%d, mean per step\n", n,
               r > 1.0 ? (", Gmsh, cells h/" + std::to_string(r) + " in the sweep").c_str() : "", mesh.num_vertices(),
               interval, first_step, last_step);

@@ -9,7 +9,7 @@ packages=(g++ cmake make pkg-config
           libeigen3-dev libsuitesparse-dev libopenblas0-pthread gmsh libgmsh-dev
           nlohmann-json3-dev libcli11-dev libgtest-dev
           libopencv-dev libopencv-contrib-dev fonts-dejavu-core chromium
-          freefem++ bc openmpi-bin libopenmpi-dev
+          freefem++ bc openmpi-bin libopenmpi-dev valgrind
           clang libclang-rt-dev)  # clang + libFuzzer: scripts/fuzz.sh, scripts/test_sanitize.sh
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,71 @@
+// One stretch of FSI steps under callgrind (scripts/profile_step.sh): the paper's Test 1
+// (h = 1/n, θ_block = 45°, dt = 1e-3, enriched pressure) runs steps 1 .. first-1 without
+// instrumentation, then steps first .. first+count-1 with it, so the profile holds only those
+// steps (the leaflet moves in steps 21..150 of the opening, and rests on its stop from about 155).
+// "fluid" profiles the tube without valve instead: the fluid-only step an FSI step is held to.
+// Outside valgrind the client requests do nothing and the program just prints the step times.
+// Usage: profile_step [n=32] [monolithic|bordered|fluid] [implicit|explicit] [first=41] [count=10]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_STOP_INSTRUMENTATION
+#endif
+
+#include "engine/fluid/pressure_pulse.hpp"
+#include "engine/mesh/structured_mesher.hpp"
+#include "engine/run/channel_flow.hpp"
+#include "engine/run/fsi_solver.hpp"
+#include "engine/structure/rigid_leaflet.hpp"
+
+using namespace engine;
+
+int main(int argc, char** argv) {
+  const int n = argc > 1 ? std::atoi(argv[1]) : 32;
+  const std::string solve = argc > 2 ? argv[2] : "monolithic";
+  const std::string scheme = argc > 3 ? argv[3] : "implicit";
+  const int first = argc > 4 ? std::atoi(argv[4]) : 41;
+  const int count = argc > 5 ? std::atoi(argv[5]) : 10;
+  if (n < 2 || first < 1 || count < 1 || (solve != "monolithic" && solve != "bordered" && solve != "fluid") ||
+      (scheme != "implicit" && scheme != "explicit")) {
+    std::fprintf(stderr, "usage: profile_step [n=32] [monolithic|bordered|fluid] [implicit|explicit] [first=41] [count=10]\n");
+    return 2;
+  }
+  ChannelMeshParams mp;
+  mp.h = 1.0 / n;
+  const Mesh mesh = make_half_channel(mp);
+  ChannelBoundaryOptions bc;
+  bc.inlet_pressure = PaperPulse{};
+  FluidSolver fluid(mesh, FluidParams{}, channel_boundaries(bc));
+  RigidLeafletParams lp;
+  lp.block_deg = 45;
+  RigidLeaflet leaflet(lp);
+  FsiParams params;
+  params.scheme = scheme == "explicit" ? CouplingScheme::geometry_explicit : CouplingScheme::implicit;
+  params.augmented_solve = solve == "bordered" ? AugmentedSolve::bordered : AugmentedSolve::monolithic;
+  FsiSolver fsi(fluid, leaflet, params);
+  const double dt = 1e-3;
+  std::printf("h = 1/%d (%d vertices), %s, %s, profiled steps %d..%d\n", n, mesh.num_vertices(), solve.c_str(),
+              scheme.c_str(), first, first + count - 1);
+  for (int k = 1; k < first + count; ++k) {
+    if (k == first) CALLGRIND_START_INSTRUMENTATION;
+    const auto start = std::chrono::steady_clock::now();
+    int iterations = 1;
+    if (solve == "fluid")
+      fluid.step(k * dt, dt);
+    else
+      iterations = fsi.step(k * dt, dt).coupling_iterations;
+    const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (k >= first && solve == "fluid") std::printf("step %d: %.1f ms\n", k, ms);
+    if (k >= first && solve != "fluid")
+      std::printf("step %d: %.1f ms, theta %.3f deg, coupling iterations %d\n", k, ms,
+                  RigidLeaflet::theta_deg(leaflet.state()), iterations);
+  }
+  CALLGRIND_STOP_INSTRUMENTATION;
+  return 0;
+}
