@@ -207,7 +207,9 @@ std::vector<Parameter> build_schema() {
       // coupling
       choice(&C::coupling, &CouplingConfig::scheme,
              {{"implicit", CouplingSchemeKind::implicit}, {"geometry_explicit", CouplingSchemeKind::geometry_explicit}},
-             {"coupling.scheme", "implicit", "", "", "fixed point on ω, or the surface placed once per step (exact scalar solve)"}),
+             {"coupling.scheme", "geometry_explicit", "", "",
+              "fixed point on ω (the paper's), or the surface placed once per step at the extrapolated position "
+              "(exact scalar solve in ω; the default: as accurate, cheaper, docs/performance.md)"}),
       choice(&C::coupling, &CouplingConfig::acceleration,
              {{"aitken", AccelerationKind::aitken}, {"constant", AccelerationKind::constant}},
              {"coupling.acceleration", "aitken", "", "", "Aitken's dynamic relaxation or a constant one"}),

@@ -191,7 +191,7 @@ TEST(Resolve, EveryKeyPresent) {
   for (const auto& [section, n] : sizes) EXPECT_EQ(j.at(section).size(), n) << section;
   EXPECT_TRUE(j["sections"]["doppler_x"].is_null());
   EXPECT_EQ(j["valve"]["mode"], "free");
-  EXPECT_EQ(j["coupling"]["scheme"], "implicit");
+  EXPECT_EQ(j["coupling"]["scheme"], "geometry_explicit");
   EXPECT_TRUE(j["time"]["cycles"].is_number_integer());
 }
 
