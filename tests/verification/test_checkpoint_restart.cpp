@@ -252,6 +252,30 @@ TEST(CheckpointRestart, ValveWithTheFluidsFactorisationScheduleRestartsBitIdenti
   EXPECT_EQ(full.accumulated, resumed.accumulated);
 }
 
+// A protocol's defaults (coupling.scheme = geometry_explicit, coupling.augmented_solve =
+// bordered): the bordered solve keeps its own fluid factorisation and a cache of triangular
+// solves, both dropped at a checkpoint like the monolithic factors, so the restart is exact too.
+TEST(CheckpointRestart, ValveWithTheBorderedSolveAndTheExplicitSchemeRestartsBitIdentically) {
+  Folder reference("valve_bordered_reference"), restarted("valve_bordered_restarted");
+  const long steps = 120;
+  const auto input_in = [&](const fs::path& folder) {
+    CaseInput in = valve_input(folder, steps, true);
+    in.coupling.augmented_solve = AugmentedSolve::bordered;
+    in.coupling.scheme = CouplingScheme::geometry_explicit;
+    return in;
+  };
+  const RunResult full = run_case(input_in(reference.path()), false, 0);
+  const CaseInput input = input_in(restarted.path());
+  run_case(input, false, kill_step);
+  const RunResult resumed = run_case(input, true, 0);
+  std::printf("valve, bordered, geometry-explicit: N = %ld, restart after %ld; theta in [%.3f, %.3f] deg; %.1f s, "
+              "%.1f s resumed\n",
+              steps, restart_step, full.theta_min, full.theta_max, full.seconds, resumed.seconds);
+  expect_same_files(reference.path(), restarted.path());
+  EXPECT_EQ(full.accumulated, resumed.accumulated);
+  EXPECT_LT(full.theta_min, 80.0);  // the window holds the leaflet's motion, not only its rest
+}
+
 // ---------------------------------------------------------------- the tube without valve
 
 // Objects built by hand, for the checkpoint functions tested below the entry point.

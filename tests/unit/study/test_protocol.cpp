@@ -794,11 +794,11 @@ TEST(ProtocolErrors, AortaFlowInletAndPeriodicity) {
                "cases[0].time.periodicity = 0.01: must be 0 unless the run is transient with a periodic inlet");
 }
 
-// coupling.augmented_solve reaches the engine: the monolithic LU by default, the bordered solve
+// coupling.augmented_solve reaches the engine: the bordered solve by default, the monolithic LU
 // when asked (docs/numerics.md, "Two ways to solve the augmented system").
 TEST(Resolve, TheAugmentedSolveReachesTheEngine) {
   const auto by_default = study::config_from_json(json::object(), "x");
-  EXPECT_EQ(study::to_case_input(by_default, {}).coupling.augmented_solve, engine::AugmentedSolve::monolithic);
-  const auto bordered = study::config_from_json({{"coupling", {{"augmented_solve", "bordered"}}}}, "x");
-  EXPECT_EQ(study::to_case_input(bordered, {}).coupling.augmented_solve, engine::AugmentedSolve::bordered);
+  EXPECT_EQ(study::to_case_input(by_default, {}).coupling.augmented_solve, engine::AugmentedSolve::bordered);
+  const auto monolithic = study::config_from_json({{"coupling", {{"augmented_solve", "monolithic"}}}}, "x");
+  EXPECT_EQ(study::to_case_input(monolithic, {}).coupling.augmented_solve, engine::AugmentedSolve::monolithic);
 }
