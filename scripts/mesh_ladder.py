@@ -14,8 +14,13 @@ DEFAULT = ["el_true", "dissipation_cycle", "tpg_catheter_mean", "tpg_net_mean", 
 
 
 def value(case, key):
-    v = case["quantities"].get(key)
+    """The quantity's value, or None where the case is missing (failed) or the value undefined."""
+    v = case["quantities"].get(key) if case else None
     return v.get("value") if isinstance(v, dict) else v
+
+
+def percent(a, b):
+    return f"{100 * a / b:+.1f} %" if b else "n/a"
 
 
 def main(argv):
@@ -27,15 +32,15 @@ def main(argv):
     print("|---|---|---|---|---|---|---|---|---|")
     for name in levels[0]:
         for key in keys:
-            f = [value(level[name], key) for level in levels]
+            f = [value(level.get(name), key) for level in levels]
             if any(not isinstance(x, (int, float)) for x in f):
                 continue
             d1, d2 = f[0] - f[1], f[1] - f[2]
             p = math.log2(d1 / d2) if d2 != 0 and d1 / d2 > 0 else None
-            row = f"| {name} | {key} | {f[0]:.4g} | {f[1]:.4g} | {f[2]:.4g} | {100 * d2 / f[2]:+.1f} % |"
+            row = f"| {name} | {key} | {f[0]:.4g} | {f[1]:.4g} | {f[2]:.4g} | {percent(d2, f[2])} |"
             if p is not None and 0.5 <= p <= 4:
                 rich = f[2] - d2 / (2 ** p - 1)
-                row += f" {p:.2f} | {rich:.4g} | {100 * (f[2] - rich) / rich:+.1f} % |"
+                row += f" {p:.2f} | {rich:.4g} | {percent(f[2] - rich, rich)} |"
             else:
                 row += f" {'%.2f' % p if p is not None else 'n/m'} | | |"
             print(row)
