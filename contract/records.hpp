@@ -37,6 +37,7 @@ struct StepRecord {
   double Q_valve = kNoValue;           // flow rate through the section one mesh size upstream of the hinge [cm^2/s]
   double E_k = 0, E_s = 0;             // kinetic energy of fluid and structure [erg/cm]
   double dEk_dt = 0, dEs_dt = 0;       // their rates [erg/(s cm)]
+  double dEh_dt = 0;                   // rate of the fluid time scheme's history energy (BDF2)
   double P_in = 0, P_out = 0;          // mechanical power in through the inlet, out through the outlet
   double P_visc = 0;                   // viscous dissipation
   double P_valve = 0;                  // power given by the fluid to the structure

@@ -408,6 +408,12 @@ Image energy_balance(const CaseData& c, ImageSink& sink) {
     spec.values.push_back(json_number(e, t.key, c.indices_file));
     spec.colors.push_back(kinds[t.kind]);
   }
+  // BDF2's history energy (time.integrator bdf2; absent from older results, 0 with Euler).
+  if (e.contains("history") && e["history"].is_number() && e["history"].get<double>() != 0.0) {
+    spec.labels.push_back("ΔE_h (BDF2 history)");
+    spec.values.push_back(e["history"].get<double>());
+    spec.colors.push_back(kinds[4]);
+  }
   spec.legend = {{"input", kinds[0]}, {"outflow", kinds[1]}, {"physical sink", kinds[2]},
                  {"numerical sink", kinds[3]}, {"energy change", kinds[4]}, {"residual", kinds[5]}};
   const double visc = json_number(e, "viscous", c.indices_file);
@@ -421,7 +427,7 @@ Image energy_balance(const CaseData& c, ImageSink& sink) {
   return sink.save(hbar_chart(spec).image, c.name + "_energy", "energy balance of " + c.name,
                    "Every term of the energy balance over the last cycle (indices.json energy_cycle): inlet − outlet "
                    "= viscous + valve + numerical dissipation (time, pressure stabilisation, SUPG, backflow, "
-                   "structure, clamp) + ΔE_k + ΔE_s + residual.");
+                   "structure, clamp) + ΔE_k + ΔE_s (+ ΔE_h with BDF2) + residual.");
 }
 
 std::vector<SnapshotImages> case_snapshots(const CaseData& c, ImageSink& sink) {

@@ -98,8 +98,11 @@ struct SurfaceConfig {
 
 enum class TimeMode { transient, steady };
 
+enum class TimeIntegratorKind { euler, bdf2 };
+
 struct TimeConfig {
   TimeMode mode{};
+  TimeIntegratorKind integrator{};  // the fluid's time derivative
   double dt{};     // [s]
   int cycles{};    // simulated periods of the inlet pulse (the most, with a periodicity stop)
   double t_end{};  // [s]: derived (cycles t4) for a pulse, given for a constant inlet

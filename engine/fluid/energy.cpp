@@ -19,23 +19,43 @@ double mass_norm(double area, const std::array<Vector2, 3>& u) {
 
 }  // namespace
 
-EnergyBudget FluidSolver::evaluate_energy(const Eigen::VectorXd& u_new, const Eigen::VectorXd& u_old,
-                                          double inv_dt, double constraint_power) const {
+EnergyBudget FluidSolver::evaluate_energy(const Eigen::VectorXd& u_new, double inv_dt, double constraint_power) const {
   EnergyBudget e;
   e.constraint_power = constraint_power;
   const KernelParams kp = kernel_params(inv_dt);
   const bool supg = params_.convection && params_.supg;
-  double energy_old = 0.0, difference_norm = 0.0;
+  // The time term rho/dt (c0 u - h, u) splits into dE_k/dt + D_time + dE_h/dt (docs/numerics.md):
+  //   Euler  D_time = rho/(2 dt) |u - u^n|^2, no history energy;
+  //   BDF2   D_time = rho/(4 dt) |u - 2 u^n + u^{n-1}|^2 and the history energy
+  //          E_h = rho/4 (|2 u - u^n|^2 - |u|^2), of the step (E_h^{n+1}) and the one before (E_h^n).
+  const bool second_order = assembled_second_order();
+  const double c0 = assembled_time_coefficient_;
+  double energy_old = 0.0, difference_norm = 0.0, history_new = 0.0, history_old = 0.0;
   for (int t = 0; t < mesh_.num_triangles(); ++t) {
     const auto& tri = mesh_.triangles[t];
     const auto k = P1Triangle::of(mesh_, t);
-    std::array<Vector2, 3> u, w, change;
+    const auto at = [&](const Eigen::VectorXd& x, int a) {
+      return Vector2(x[dof::index(tri[a], dof::ux)], x[dof::index(tri[a], dof::uy)]);
+    };
+    // u^n, u^{n-1}; w the advecting velocity; rate the time derivative times dt, c0 u - h;
+    // difference what D_time measures; the two extrapolations of E_h.
+    std::array<Vector2, 3> u, old, w, rate, difference, ahead, behind;
     Eigen::Matrix2d grad_u = Eigen::Matrix2d::Zero();  // (i, j) = d u_i / d x_j
     Vector2 grad_p = Vector2::Zero();
     for (int a = 0; a < 3; ++a) {
-      u[a] = Vector2(u_new[dof::index(tri[a], dof::ux)], u_new[dof::index(tri[a], dof::uy)]);
-      w[a] = Vector2(u_old[dof::index(tri[a], dof::ux)], u_old[dof::index(tri[a], dof::uy)]);
-      change[a] = u[a] - w[a];
+      u[a] = at(u_new, a);
+      old[a] = at(state_, a);
+      w[a] = at(advection_, a);
+      rate[a] = c0 * u[a] - at(history_, a);
+      if (second_order) {
+        const Vector2 older = at(previous_state_, a);
+        difference[a] = u[a] - 2.0 * old[a] + older;
+        ahead[a] = 2.0 * u[a] - old[a];
+        behind[a] = 2.0 * old[a] - older;
+      } else {
+        difference[a] = u[a] - old[a];
+        ahead[a] = behind[a] = Vector2::Zero();  // unused
+      }
       grad_u += u[a] * k.gradient[a].transpose();
       grad_p += u_new[dof::index(tri[a], dof::p)] * k.gradient[a];
     }
@@ -47,23 +67,29 @@ EnergyBudget FluidSolver::evaluate_energy(const Eigen::VectorXd& u_new, const Ei
     }
     e.pressure_stabilisation +=
         params_.pressure_stabilisation * k.diameter * k.diameter / params_.eta * k.area * grad_p.squaredNorm();
-    e.kinetic_energy += 0.5 * params_.rho * mass_norm(k.area, u);
-    energy_old += 0.5 * params_.rho * mass_norm(k.area, w);
-    difference_norm += mass_norm(k.area, change);
+    const double norm_new = mass_norm(k.area, u), norm_old = mass_norm(k.area, old);
+    e.kinetic_energy += 0.5 * params_.rho * norm_new;
+    energy_old += 0.5 * params_.rho * norm_old;
+    difference_norm += mass_norm(k.area, difference);
+    if (second_order) {
+      history_new += mass_norm(k.area, ahead) - norm_new;
+      history_old += mass_norm(k.area, behind) - norm_old;
+    }
     if (!supg) continue;
     // SUPG tested with v = u: sum_q tau area/3 (w_q . grad) u . R_q, the residual
-    // R_q = rho/dt (u - u^n)(x_q) + rho (w_q . grad) u + grad p at each midpoint x_q.
+    // R_q = rho/dt (c0 u - h)(x_q) + rho (w_q . grad) u + grad p at each midpoint x_q.
     const double tau = supg_tau(k, (w[0] + w[1] + w[2]) / 3.0, kp);
     for (const auto& lambda : P1Triangle::midpoint_rule) {
       const Vector2 w_q = lambda[0] * w[0] + lambda[1] * w[1] + lambda[2] * w[2];
-      const Vector2 change_q = lambda[0] * change[0] + lambda[1] * change[1] + lambda[2] * change[2];
+      const Vector2 rate_q = lambda[0] * rate[0] + lambda[1] * rate[1] + lambda[2] * rate[2];
       const Vector2 advection = grad_u * w_q;
-      const Vector2 residual = params_.rho * inv_dt * change_q + params_.rho * advection + grad_p;
+      const Vector2 residual = params_.rho * inv_dt * rate_q + params_.rho * advection + grad_p;
       e.supg_work += tau * k.area / 3.0 * advection.dot(residual);
     }
   }
   e.kinetic_energy_rate = (e.kinetic_energy - energy_old) * inv_dt;
-  e.time_dissipation = 0.5 * params_.rho * inv_dt * difference_norm;
+  e.time_dissipation = (second_order ? 0.25 : 0.5) * params_.rho * inv_dt * difference_norm;
+  e.history_energy_rate = 0.25 * params_.rho * inv_dt * (history_new - history_old);
 
   e.boundaries.resize(boundaries_.size());
   for (std::size_t k = 0; k < boundaries_.size(); ++k) e.boundaries[k].tag = boundaries_[k].tag;
@@ -76,7 +102,7 @@ EnergyBudget FluidSolver::evaluate_energy(const Eigen::VectorXd& u_new, const Ei
     const double pressure = traction && traction->pressure ? traction->pressure(time_of_assembly_) : 0.0;
     for (const auto& g : q.points) {
       const Vector2 u = q.value(u_new, g, edge);
-      const double w_n = q.value(u_old, g, edge).dot(q.normal);
+      const double w_n = q.value(advection_, g, edge).dot(q.normal);
       if (params_.convection) flux.kinetic_flux += 0.5 * params_.rho * g.weight * w_n * u.squaredNorm();
       if (!traction) continue;
       Vector2 h = -pressure * q.normal;

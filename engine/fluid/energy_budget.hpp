@@ -14,8 +14,9 @@ struct BoundaryFlux {
   double flow_rate = 0.0;        // int u^{n+1} . n                       [cm^2/s]
   double traction_power = 0.0;   // int h . u^{n+1}, h the imposed traction
   double reaction_power = 0.0;   // sum over Dirichlet dofs of u_i r_i (work of the reaction forces)
-  double kinetic_flux = 0.0;     // rho/2 int (u^n . n) |u^{n+1}|^2     (what the Temam form carries out)
-  double backflow_dissipation = 0.0;  // -rho/2 int min(u^n . n, 0) |u^{n+1}|^2 >= 0
+  // w the advecting velocity (u^n; BDF2: 2 u^n - u^{n-1})
+  double kinetic_flux = 0.0;     // rho/2 int (w . n) |u^{n+1}|^2     (what the Temam form carries out)
+  double backflow_dissipation = 0.0;  // -rho/2 int min(w . n, 0) |u^{n+1}|^2 >= 0
 
   // Net mechanical power put into the fluid through this boundary.
   double power_in() const { return traction_power + reaction_power - kinetic_flux; }
@@ -24,6 +25,9 @@ struct BoundaryFlux {
 struct EnergyBudget {
   double kinetic_energy = 0.0;          // E_k^{n+1} = rho/2 |u|^2 integrated (consistent mass)
   double kinetic_energy_rate = 0.0;     // (E_k^{n+1} - E_k^n)/dt
+  // BDF2: (E_h^{n+1} - E_h^n)/dt of its history energy E_h = rho/4 (|2 u^{n+1} - u^n|^2 - |u^{n+1}|^2),
+  // which telescopes over a run and vanishes with dt; 0 with Euler.
+  double history_energy_rate = 0.0;
   double viscous_dissipation = 0.0;     // P_visc
   double pressure_stabilisation = 0.0;  // S(p, p) >= 0 over the triangles not cut by an enriched surface
   // S(p, p) of the enriched pressure on the sub-triangles of the cut triangles, per side (side 0:
@@ -31,7 +35,8 @@ struct EnergyBudget {
   double pressure_stabilisation_cut_minus = 0.0;
   double pressure_stabilisation_cut_plus = 0.0;
   double supg_work = 0.0;               // supg(w; u, p, u) (sign-indefinite)
-  double time_dissipation = 0.0;        // D_time = rho/(2 dt) |u^{n+1} - u^n|^2 >= 0
+  // D_time >= 0: rho/(2 dt) |u^{n+1} - u^n|^2 (Euler), rho/(4 dt) |u^{n+1} - 2 u^n + u^{n-1}|^2 (BDF2)
+  double time_dissipation = 0.0;
   double constraint_power = 0.0;        // P_valve: power given by the fluid to an embedded surface
   std::vector<BoundaryFlux> boundaries;
 
@@ -56,8 +61,8 @@ struct EnergyBudget {
   }
   // P_num: what the named terms leave unexplained; zero to solver precision.
   double residual() const {
-    return boundary_power_in() - kinetic_energy_rate - viscous_dissipation - constraint_power -
-           numerical_dissipation();
+    return boundary_power_in() - kinetic_energy_rate - history_energy_rate - viscous_dissipation -
+           constraint_power - numerical_dissipation();
   }
   const BoundaryFlux* boundary(const std::string& tag) const {
     for (const auto& b : boundaries)

@@ -28,12 +28,22 @@ struct LinearSolverParams {
   bool warm_start = true;
 };
 
+// The time derivative of a step (docs/numerics.md, "Time schemes").
+enum class TimeScheme {
+  euler,  // rho/dt (u^{n+1} - u^n), convection advected by u^n: first order (the paper's)
+  // rho/(2 dt) (3 u^{n+1} - 4 u^n + u^{n-1}), convection advected by 2 u^n - u^{n-1}: second
+  // order; a step without the previous one at the same dt (the first, after a restart from a
+  // state, after a change of dt) is an Euler step.
+  bdf2,
+};
+
 struct FluidParams {
   double rho = 1.0;    // density [g/cm^3]
   double eta = 0.03;   // dynamic viscosity [P = g/(cm s)]
   ViscousForm viscous_form = ViscousForm::symmetric;
   bool convection = true;  // Navier–Stokes (skew-symmetric Temam form) or Stokes
   bool supg = true;        // streamline-upwind Petrov–Galerkin stabilisation of convection
+  TimeScheme time_scheme = TimeScheme::euler;
   // Brezzi–Pitkäranta pressure stabilisation S(p, q) = alpha sum_K h_K^2/eta (grad p, grad q)_K.
   double pressure_stabilisation = 0.01;
   // A step whose max |u| exceeds this is a blow-up [cm/s] (1e4 cm/s = 100 m/s: not blood flow).

@@ -39,6 +39,8 @@ FluidSolver::FluidSolver(const Mesh& mesh, const FluidParams& params, std::vecto
   for (int k = 0; k < static_cast<int>(boundaries_.size()); ++k) boundary_of_tag_[mesh_.tag(boundaries_[k].tag)] = k;
   matrix_ = pattern_.make_matrix();
   state_ = Eigen::VectorXd::Zero(pattern_.size());
+  previous_state_ = Eigen::VectorXd::Zero(pattern_.size());
+  advection_ = history_ = state_;
   rhs_ = Eigen::VectorXd::Zero(pattern_.size());
   build_dirichlet_dofs();
 }
@@ -118,6 +120,7 @@ void FluidSolver::set_state(const Eigen::VectorXd& state, double time) {
                        "expected " + std::to_string(state_.size()) + " (3 per vertex)");
   state_ = state;
   time_ = time;
+  previous_dt_ = 0.0;
 }
 
 void FluidSolver::set_velocity(const std::function<Vector2(const Point&)>& u0, double time) {
@@ -128,6 +131,23 @@ void FluidSolver::set_velocity(const std::function<Vector2(const Point&)>& u0, d
     state_[dof::index(v, dof::uy)] = u.y();
   }
   time_ = time;
+  previous_dt_ = 0.0;
+}
+
+void FluidSolver::set_time_history(double dt) {
+  // BDF2 needs u^{n-1} one step of the same dt back; otherwise (first step, new dt, steady) Euler.
+  const bool second_order = params_.time_scheme == TimeScheme::bdf2 && dt > 0.0 && previous_dt_ > 0.0 &&
+                            std::abs(dt - previous_dt_) <= 1e-12 * dt;
+  assembled_step_dt_ = dt;
+  if (!second_order) {
+    advection_ = state_;
+    history_ = state_;
+    assembled_time_coefficient_ = 1.0;
+    return;
+  }
+  advection_ = 2.0 * state_ - previous_state_;
+  history_ = 2.0 * state_ - 0.5 * previous_state_;
+  assembled_time_coefficient_ = 1.5;
 }
 
 void FluidSolver::assemble_system(double t_new, double inv_dt) {
@@ -135,15 +155,18 @@ void FluidSolver::assemble_system(double t_new, double inv_dt) {
   time_of_assembly_ = t_new;
   std::fill(matrix_.valuePtr(), matrix_.valuePtr() + matrix_.nonZeros(), 0.0);
   rhs_.setZero();
-  const KernelParams kp = kernel_params(inv_dt);
+  KernelParams kp = kernel_params(inv_dt);
+  kp.time_coefficient = assembled_time_coefficient_;
   Matrix9 local;
   Vector9 b;
   for (int t = 0; t < mesh_.num_triangles(); ++t) {
     const auto& tri = mesh_.triangles[t];
-    std::array<Vector2, 3> w;
-    for (int a = 0; a < 3; ++a)
-      w[a] = Vector2(state_[dof::index(tri[a], dof::ux)], state_[dof::index(tri[a], dof::uy)]);
-    element_system(P1Triangle::of(mesh_, t), w, kp, local, b);
+    std::array<Vector2, 3> w, h;
+    for (int a = 0; a < 3; ++a) {
+      w[a] = Vector2(advection_[dof::index(tri[a], dof::ux)], advection_[dof::index(tri[a], dof::uy)]);
+      h[a] = Vector2(history_[dof::index(tri[a], dof::ux)], history_[dof::index(tri[a], dof::uy)]);
+    }
+    element_system(P1Triangle::of(mesh_, t), w, h, kp, local, b);
     pattern_.add(matrix_, t, local);
     for (int a = 0; a < 3; ++a)
       for (int c = 0; c < 2; ++c) rhs_[dof::index(tri[a], c)] += b[3 * a + c];
@@ -160,7 +183,7 @@ void FluidSolver::assemble_system(double t_new, double inv_dt) {
       for (int a = 0; a < 2; ++a)
         for (int i = 0; i < 2; ++i) rhs_[dof::index(edge.v[a], i)] += g.weight * g.shape[a] * h[i];
       if (traction->backflow_stabilisation && params_.convection) {
-        const double inflow = std::min(q.value(state_, g, edge).dot(q.normal), 0.0);
+        const double inflow = std::min(q.value(advection_, g, edge).dot(q.normal), 0.0);
         const double coefficient = -0.5 * params_.rho * inflow * g.weight;
         for (int a = 0; a < 2; ++a)
           for (int b = 0; b < 2; ++b)
@@ -191,6 +214,7 @@ void FluidSolver::apply_dirichlet(double t_new) {
 
 void FluidSolver::assemble(double t_new, double dt) {
   require(dt > 0.0, "time step dt", dt, "must be positive");
+  set_time_history(dt);
   assemble_system(t_new, 1.0 / dt);
   apply_dirichlet(t_new);
   assembled_inv_dt_ = 1.0 / dt;
@@ -198,6 +222,7 @@ void FluidSolver::assemble(double t_new, double dt) {
 }
 
 void FluidSolver::assemble_steady() {
+  set_time_history(0.0);
   assemble_system(time_, 0.0);
   apply_dirichlet(time_);
   assembled_inv_dt_ = 0.0;
@@ -238,26 +263,41 @@ Eigen::VectorXd FluidSolver::solve(const Eigen::VectorXd& rhs) {
 
 std::vector<double> FluidSolver::checkpoint_data() const {
   std::vector<double> data;
-  data.reserve(static_cast<std::size_t>(state_.size()) + 2);
+  data.reserve(2 * static_cast<std::size_t>(state_.size()) + 3);
   data.push_back(time_);
   data.push_back(static_cast<double>(steps_));
   data.insert(data.end(), state_.data(), state_.data() + state_.size());
+  if (params_.time_scheme == TimeScheme::bdf2) {
+    data.push_back(previous_dt_);
+    data.insert(data.end(), previous_state_.data(), previous_state_.data() + previous_state_.size());
+  }
   return data;
 }
 
 void FluidSolver::restore_checkpoint_data(std::span<const double> data) {
-  const std::size_t expected = static_cast<std::size_t>(state_.size()) + 2;
+  const bool bdf2 = params_.time_scheme == TimeScheme::bdf2;
+  const std::size_t size = static_cast<std::size_t>(state_.size());
+  const std::size_t expected = bdf2 ? 2 * size + 3 : size + 2;
   if (data.size() != expected)
     throw InvalidInput("fluid checkpoint size", std::to_string(data.size()),
                        "expected " + std::to_string(expected) + " (time, steps and 3 values per vertex of a " +
-                           std::to_string(mesh_.num_vertices()) + "-vertex mesh)");
+                           std::to_string(mesh_.num_vertices()) + "-vertex mesh" +
+                           (bdf2 ? "; BDF2: and the last dt with the state before it)" : ")"));
+  if (bdf2 && !(data[size + 2] >= 0.0 && std::isfinite(data[size + 2])))
+    throw InvalidInput("fluid checkpoint last dt", to_text(data[size + 2]), "must be finite and non-negative");
   const double steps = data[1];
   if (!(steps >= 0.0 && steps <= 9.0e15 && steps == std::floor(steps)))
     throw InvalidInput("fluid checkpoint steps", to_text(steps), "must be a non-negative integer");
   if (!std::isfinite(data[0])) throw InvalidInput("fluid checkpoint time", to_text(data[0]), "must be finite");
   time_ = data[0];
   steps_ = static_cast<long>(steps);
-  std::copy(data.begin() + 2, data.end(), state_.data());
+  const auto begin = data.begin() + 2;
+  std::copy(begin, begin + static_cast<std::ptrdiff_t>(size), state_.data());
+  previous_dt_ = 0.0;
+  if (bdf2) {
+    previous_dt_ = data[size + 2];
+    std::copy(begin + static_cast<std::ptrdiff_t>(size) + 1, data.end(), previous_state_.data());
+  }
 }
 
 void FluidSolver::request_refactorisation() {
@@ -297,7 +337,7 @@ const EnergyBudget& FluidSolver::accept(const Eigen::VectorXd& solution, double 
                                         const EnergyCorrection* correction) {
   check_finite_and_bounded(solution, t_new);
   const auto start = Clock::now();
-  energy_ = evaluate_energy(solution, state_, assembled_inv_dt_, constraint_power);
+  energy_ = evaluate_energy(solution, assembled_inv_dt_, constraint_power);
   if (correction) {
     energy_.pressure_stabilisation -= correction->stabilisation_replaced;
     energy_.pressure_stabilisation_cut_minus = correction->stabilisation_cut_minus;
@@ -306,6 +346,10 @@ const EnergyBudget& FluidSolver::accept(const Eigen::VectorXd& solution, double 
     for (const auto& [boundary, power] : correction->reaction_power) energy_.boundaries[boundary].reaction_power += power;
   }
   times_.diagnostics += seconds_since(start);
+  if (params_.time_scheme == TimeScheme::bdf2) {
+    previous_state_ = state_;
+    previous_dt_ = assembled_step_dt_;  // 0 after a steady solve: no history
+  }
   state_ = solution;
   time_ = t_new;
   ++steps_;
@@ -328,6 +372,7 @@ SteadyResult FluidSolver::solve_steady(const SteadyParams& params) {
   SteadyResult result;
   for (result.iterations = 1; result.iterations <= params.max_iterations; ++result.iterations) {
     if (inv_dt > 0.0) {
+      set_time_history(0.0);  // pseudo time: Euler, and no history for a later step
       assemble_system(time_, inv_dt);
       apply_dirichlet(time_);
       assembled_inv_dt_ = inv_dt;

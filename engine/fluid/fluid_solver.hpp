@@ -1,7 +1,8 @@
 #pragma once
-// The P1/P1 stabilised Navier–Stokes solver on a fixed mesh (SPEC §2): one semi-implicit Euler
-// step is assemble (A(u^n), b) -> factorise -> solve -> accept (checks, energy budget). The steps
-// are public so that an embedded-surface constraint can be solved around the same factorisation.
+// The P1/P1 stabilised Navier–Stokes solver on a fixed mesh (SPEC §2): one semi-implicit step
+// (Euler, or BDF2: FluidParams::time_scheme) is assemble (A(w), b) -> factorise -> solve -> accept
+// (checks, energy budget). The steps are public so that an embedded-surface constraint can be
+// solved around the same factorisation.
 #include <Eigen/Core>
 #include <span>
 #include <vector>
@@ -56,7 +57,7 @@ class FluidSolver {
   // Velocity field u0(x) and zero pressure at `time`.
   void set_velocity(const std::function<Vector2(const Point&)>& u0, double time);
 
-  // One semi-implicit Euler step from time() to t_new = time() + dt (pass t_new computed as
+  // One semi-implicit step from time() to t_new = time() + dt (pass t_new computed as
   // t0 + n dt, so time does not drift). Returns the step's energy budget.
   const EnergyBudget& step(double t_new, double dt);
 
@@ -84,8 +85,17 @@ class FluidSolver {
   // correction the terms of an enriched pressure (engine/immersed/pressure_enrichment.hpp).
   const EnergyBudget& accept(const Eigen::VectorXd& solution, double t_new, double constraint_power = 0.0,
                              const EnergyCorrection* correction = nullptr);
-  // The kernel parameters of the current assembly (1/dt of the step, 0 when steady).
-  KernelParams assembled_kernel_params() const { return kernel_params(assembled_inv_dt_); }
+  // The kernel parameters of the current assembly (1/dt of the step, 0 when steady; c0).
+  KernelParams assembled_kernel_params() const {
+    KernelParams k = kernel_params(assembled_inv_dt_);
+    k.time_coefficient = assembled_time_coefficient_;
+    return k;
+  }
+  // The advecting velocity w of the current assembly, interleaved like state() (pressure slots
+  // unused): u^n (Euler), 2 u^n - u^{n-1} (BDF2).
+  const Eigen::VectorXd& advection_velocity() const { return advection_; }
+  // Whether the current assembly is a BDF2 step (false: Euler, the first BDF2 step, steady).
+  bool assembled_second_order() const { return assembled_time_coefficient_ != 1.0; }
   // Index (into the boundaries given to the constructor) of the condition fixing a Dirichlet dof,
   // or -1 for a free dof.
   int dirichlet_boundary(int dof) const {
@@ -110,11 +120,13 @@ class FluidSolver {
 
   // --- Checkpoint / restart (engine/run/checkpoint.hpp) ---
   // Everything the next step reads from the previous ones: {time, steps taken, state (u^n, p^n)
-  // interleaved}. The matrix, right-hand side, Dirichlet reactions and energy budget are rebuilt
-  // by every step from these; the LU factors are not saved (see request_refactorisation).
+  // interleaved} and, with BDF2, {dt of the last step (0: none), the state before it}. The
+  // matrix, right-hand side, Dirichlet reactions and energy budget are rebuilt by every step from
+  // these; the LU factors are not saved (see request_refactorisation).
   std::vector<double> checkpoint_data() const;
   // Inverse of checkpoint_data (bit for bit). Throws InvalidInput if the size does not match
-  // this mesh (3 values per vertex + 2) or the step count is not a non-negative integer.
+  // this mesh and time scheme (3 values per vertex + 2; BDF2: twice that + 1) or the step count
+  // is not a non-negative integer.
   void restore_checkpoint_data(std::span<const double> data);
   // Drops the LU factors (and UMFPACK's symbolic analysis): the next step factorises afresh
   // whatever refactorises_at says, then follows the step-index schedule again. A checkpoint
@@ -137,11 +149,13 @@ class FluidSolver {
   void build_dirichlet_dofs();
   double dirichlet_value(const DirichletDof& d, double t) const;
   KernelParams kernel_params(double inv_dt) const;
+  // Sets advection_, history_ and the time coefficient for a step of length dt (0: steady).
+  void set_time_history(double dt);
   void assemble_system(double t_new, double inv_dt);
   void apply_dirichlet(double t_new);
   void check_finite_and_bounded(const Eigen::VectorXd& solution, double t_new) const;
-  EnergyBudget evaluate_energy(const Eigen::VectorXd& u_new, const Eigen::VectorXd& u_old, double inv_dt,
-                               double constraint_power) const;
+  // The budget of u_new for the current assembly (its w, h, c0; u^n = state_, u^{n-1}).
+  EnergyBudget evaluate_energy(const Eigen::VectorXd& u_new, double inv_dt, double constraint_power) const;
 
   const Mesh& mesh_;
   FluidParams params_;
@@ -158,6 +172,13 @@ class FluidSolver {
 
   Eigen::VectorXd state_;
   double time_ = 0.0;
+  // BDF2's history: the state before state_ and the dt between them (0: none, the next step is
+  // an Euler step). Only a transient step sets it.
+  Eigen::VectorXd previous_state_;
+  double previous_dt_ = 0.0;
+  Eigen::VectorXd advection_, history_;    // w and h of the current assembly
+  double assembled_time_coefficient_ = 1.0;
+  double assembled_step_dt_ = 0.0;          // dt of the current assembly (0: steady)
   long steps_ = 0;
   double assembled_inv_dt_ = 0.0;  // 1/dt of the current assembly (0: steady); the energy needs it
   double time_of_assembly_ = 0.0;  // time at which the boundary data were evaluated

@@ -19,12 +19,14 @@ double supg_tau(const P1Triangle& k, const Vector2& w_mean, const KernelParams& 
   return 1.0 / std::sqrt(time_part * time_part + advection_part * advection_part + viscous_part * viscous_part);
 }
 
-void element_system(const P1Triangle& k, const std::array<Vector2, 3>& w, const KernelParams& params,
-                    Matrix9& matrix, Vector9& rhs) {
+void element_system(const P1Triangle& k, const std::array<Vector2, 3>& w, const std::array<Vector2, 3>& h,
+                    const KernelParams& params, Matrix9& matrix, Vector9& rhs) {
   const double area = k.area;
   const auto& g = k.gradient;
   matrix.setZero();
-  // time_weight(a, b) multiplies u^n_b in the right-hand side of row a: rho/dt M_ab (+ SUPG).
+  // time_weight(a, b) multiplies h_b in the right-hand side of row a: rho/dt M_ab (+ SUPG); the
+  // matrix's time terms are c0 times it.
+  const double c0 = params.time_coefficient;
   Eigen::Matrix3d time_weight;
 
   // int w phi_a = sum_c M_ac w_c, and div w (constant on the triangle).
@@ -47,7 +49,7 @@ void element_system(const P1Triangle& k, const std::array<Vector2, 3>& w, const 
       const double time = params.rho * params.inv_dt * mass;
       time_weight(a, b) = time;
       for (int i = 0; i < 2; ++i) {
-        matrix(3 * a + i, 3 * b + i) = time + advection + stiffness;
+        matrix(3 * a + i, 3 * b + i) = c0 * time + advection + stiffness;
         if (symmetric)
           for (int j = 0; j < 2; ++j) matrix(3 * a + i, 3 * b + j) += params.eta * area * g[b][i] * g[a][j];
         matrix(3 * a + i, 3 * b + 2) = -area / 3.0 * g[a][i];  // -(p, div v)
@@ -71,7 +73,7 @@ void element_system(const P1Triangle& k, const std::array<Vector2, 3>& w, const 
           const double advection_part = weight * streamline[a] * params.rho * streamline[b];
           time_weight(a, b) += time_part;
           for (int i = 0; i < 2; ++i) {
-            matrix(3 * a + i, 3 * b + i) += time_part + advection_part;
+            matrix(3 * a + i, 3 * b + i) += c0 * time_part + advection_part;
             matrix(3 * a + i, 3 * b + 2) += weight * streamline[a] * g[b][i];
           }
         }
@@ -80,7 +82,7 @@ void element_system(const P1Triangle& k, const std::array<Vector2, 3>& w, const 
 
   for (int a = 0; a < 3; ++a) {
     Vector2 b = Vector2::Zero();
-    for (int c = 0; c < 3; ++c) b += time_weight(a, c) * w[c];
+    for (int c = 0; c < 3; ++c) b += time_weight(a, c) * h[c];
     rhs[3 * a] = b.x();
     rhs[3 * a + 1] = b.y();
     rhs[3 * a + 2] = 0.0;

@@ -1,11 +1,12 @@
 #pragma once
 // Element kernel of the semi-implicit P1/P1 Navier–Stokes step (SPEC §2): a pure function of
-// one triangle's geometry and the advecting velocity w = u^n at its vertices. The energy budget
-// (energy.cpp) evaluates the same terms pointwise, independently, so P_num checks this kernel.
+// one triangle's geometry, the advecting velocity w and the time history h at its vertices
+// (Euler: w = h = u^n; BDF2: w = 2 u^n - u^{n-1}, h = 2 u^n - u^{n-1}/2, c0 = 3/2). The energy
+// budget (energy.cpp) evaluates the same terms pointwise, independently, so P_num checks this kernel.
 //
 // Local dof 3a + c: vertex a of the triangle, component c (0: u_x, 1: u_y, 2: p).
 // Momentum row (a, i) is tested with v = phi_a e_i, continuity row (a, p) with q = phi_a:
-//   rho/dt (u - u^n, v) + c(w; u, v) + a(u, v) - (p, div v) + supg(w; u, p, v) = <h, v>_Gamma_N
+//   rho/dt (c0 u - h, v) + c(w; u, v) + a(u, v) - (p, div v) + supg(w; u, p, v) = <h, v>_Gamma_N
 //   (q, div u) + S(p, q) = 0
 #include "engine/fem/block_pattern.hpp"
 #include "engine/fem/p1_triangle.hpp"
@@ -17,6 +18,7 @@ struct KernelParams {
   double rho = 1.0;
   double eta = 0.03;
   double inv_dt = 0.0;  // 1/dt; 0 in a steady (Picard) solve: no time derivative
+  double time_coefficient = 1.0;  // c0 of the new velocity: 1 (Euler), 3/2 (BDF2)
   ViscousForm viscous_form = ViscousForm::symmetric;
   bool convection = true;
   bool supg = true;
@@ -24,16 +26,21 @@ struct KernelParams {
 };
 
 // Local system of one triangle: matrix = time + convection + viscous + coupling + pressure
-// stabilisation + SUPG, right-hand side = what u^n contributes (time and SUPG time terms).
-//   time             rho/dt (u, v)                              (consistent mass)
+// stabilisation + SUPG, right-hand side = what the history h contributes (time and SUPG time terms).
+//   time             rho c0/dt (u, v)                           (consistent mass)
 //   convection       rho (w.grad u, v) + rho/2 (div w u, v)     (Temam, skew-symmetric)
 //   viscous          2 eta (D u, D v) or eta (grad u, grad v)
 //   coupling         -(p, div v) + (q, div u)
 //   stabilisation    alpha h_K^2/eta (grad p, grad q)           (Brezzi–Pitkäranta)
-//   SUPG             tau (w.grad v, rho/dt (u - u^n) + rho w.grad u + grad p)
-// w: advecting velocity u^n at the three vertices (also the u^n of the time terms).
-void element_system(const P1Triangle& k, const std::array<Vector2, 3>& w, const KernelParams& params,
-                    Matrix9& matrix, Vector9& rhs);
+//   SUPG             tau (w.grad v, rho/dt (c0 u - h) + rho w.grad u + grad p)
+// w: advecting velocity at the three vertices, h: the time history there.
+void element_system(const P1Triangle& k, const std::array<Vector2, 3>& w, const std::array<Vector2, 3>& h,
+                    const KernelParams& params, Matrix9& matrix, Vector9& rhs);
+// The Euler step's kernel: h = w = u^n.
+inline void element_system(const P1Triangle& k, const std::array<Vector2, 3>& w, const KernelParams& params,
+                           Matrix9& matrix, Vector9& rhs) {
+  element_system(k, w, w, params, matrix, rhs);
+}
 
 // SUPG parameter (Tezduyar): tau = ((2/dt)^2 + (2|w|/h_w)^2 + (4 nu/h_w^2)^2)^(-1/2), with the
 // element length along the flow h_w = 2|w| / sum_a |w.grad phi_a| (the diameter when w = 0).

@@ -91,7 +91,7 @@ PressureEnrichment::PressureEnrichment(const FluidSolver& fluid, const std::vect
     element_of_triangle_[e.triangle] = static_cast<int>(i);
     const auto& tri = mesh.triangles[e.triangle];
     const P1Triangle k = P1Triangle::of(mesh, e.triangle);
-    const CutElementTerms terms = cut_element_terms(k, e, velocities(fluid.state(), tri), kp);
+    const CutElementTerms terms = cut_element_terms(k, e, velocities(fluid.advection_velocity(), tri), kp);
     for (int b = 0; b < 3; ++b) {
       const int eb = cut_.enriched_index[tri[b]];
       for (int a = 0; a < 3; ++a) {
@@ -135,7 +135,7 @@ EnergyCorrection PressureEnrichment::energy_correction(const FluidSolver& fluid,
     std::array<double, 3> jump{};
     Vector2 grad_p = Vector2::Zero();
     Eigen::Matrix2d grad_u = Eigen::Matrix2d::Zero();
-    const std::array<Vector2, 3> u = velocities(u_new, tri), w = velocities(fluid.state(), tri);
+    const std::array<Vector2, 3> u = velocities(u_new, tri), w = velocities(fluid.advection_velocity(), tri);
     for (int a = 0; a < 3; ++a) {
       const int ea = cut_.enriched_index[tri[a]];
       jump[a] = ea >= 0 ? enriched[ea] : 0.0;

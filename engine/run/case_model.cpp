@@ -57,6 +57,7 @@ StepRecord CaseModel::record(long n, double t) {
   r.Q_out = outlet->flow_rate;
   r.E_k = e.kinetic_energy;
   r.dEk_dt = e.kinetic_energy_rate;
+  r.dEh_dt = e.history_energy_rate;
   r.P_in = inlet->power_in();
   r.P_out = -outlet->power_in();
   r.P_visc = e.viscous_dissipation;

@@ -32,6 +32,7 @@ struct PaperFsiOptions {
   int max_coupling_iterations = 50;
   bool sinus = false;  // the aortic-sinus wall of Test 2 (SPEC §5 defaults)
   double leaflet_refinement = 1.0;  // > 1: the Gmsh channel with cells h / this in the leaflet's sweep
+  engine::TimeScheme time_scheme = engine::TimeScheme::euler;
 };
 
 inline std::vector<FsiSample> run_paper_fsi(const PaperFsiOptions& o) {
@@ -45,7 +46,9 @@ inline std::vector<FsiSample> run_paper_fsi(const PaperFsiOptions& o) {
   ChannelBoundaryOptions bc;
   const PaperPulse pulse;
   bc.inlet_pressure = pulse;
-  FluidSolver fluid(mesh, FluidParams{}, channel_boundaries(bc));
+  FluidParams fluid_params;
+  fluid_params.time_scheme = o.time_scheme;
+  FluidSolver fluid(mesh, fluid_params, channel_boundaries(bc));
   RigidLeafletParams lp;
   lp.block_deg = o.block_deg;
   RigidLeaflet leaflet(lp);

@@ -276,6 +276,29 @@ TEST(CheckpointRestart, ValveWithTheBorderedSolveAndTheExplicitSchemeRestartsBit
   EXPECT_LT(full.theta_min, 80.0);  // the window holds the leaflet's motion, not only its rest
 }
 
+// The BDF2 fluid (time.integrator bdf2) with a protocol's defaults: the checkpoint carries u^{n-1}
+// and the last dt, so the restarted step is a BDF2 step with the same history.
+TEST(CheckpointRestart, ValveWithTheBdf2FluidRestartsBitIdentically) {
+  Folder reference("valve_bdf2_reference"), restarted("valve_bdf2_restarted");
+  const long steps = 120;
+  const auto input_in = [&](const fs::path& folder) {
+    CaseInput in = valve_input(folder, steps, true);
+    in.fluid.time_scheme = TimeScheme::bdf2;
+    in.coupling.augmented_solve = AugmentedSolve::bordered;
+    in.coupling.scheme = CouplingScheme::geometry_explicit;
+    return in;
+  };
+  const RunResult full = run_case(input_in(reference.path()), false, 0);
+  const CaseInput input = input_in(restarted.path());
+  run_case(input, false, kill_step);
+  const RunResult resumed = run_case(input, true, 0);
+  std::printf("valve, BDF2: N = %ld, restart after %ld; theta in [%.3f, %.3f] deg; %.1f s, %.1f s resumed\n", steps,
+              restart_step, full.theta_min, full.theta_max, full.seconds, resumed.seconds);
+  expect_same_files(reference.path(), restarted.path());
+  EXPECT_EQ(full.accumulated, resumed.accumulated);
+  EXPECT_LT(full.theta_min, 80.0);
+}
+
 // ---------------------------------------------------------------- the tube without valve
 
 // Objects built by hand, for the checkpoint functions tested below the entry point.
