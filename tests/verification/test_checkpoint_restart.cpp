@@ -8,6 +8,8 @@
 // series stays an uncommitted .partial holding rows past k, which the resume must drop.
 // Corrupted, truncated and foreign checkpoints are refused with a message naming the file.
 #include <gtest/gtest.h>
+
+#include <functional>
 #include <unistd.h>
 
 #include <chrono>
@@ -252,51 +254,45 @@ TEST(CheckpointRestart, ValveWithTheFluidsFactorisationScheduleRestartsBitIdenti
   EXPECT_EQ(full.accumulated, resumed.accumulated);
 }
 
-// A protocol's defaults (coupling.scheme = geometry_explicit, coupling.augmented_solve =
-// bordered): the bordered solve keeps its own fluid factorisation and a cache of triangular
-// solves, both dropped at a checkpoint like the monolithic factors, so the restart is exact too.
-TEST(CheckpointRestart, ValveWithTheBorderedSolveAndTheExplicitSchemeRestartsBitIdentically) {
-  Folder reference("valve_bordered_reference"), restarted("valve_bordered_restarted");
+// A 120-step valve case with `configure` applied, killed after kill_step and resumed: every file
+// and every accumulated value of the uninterrupted run, bit for bit.
+void expect_exact_restart(const char* name, const std::function<void(CaseInput&)>& configure) {
+  Folder reference(std::string(name) + "_reference"), restarted(std::string(name) + "_restarted");
   const long steps = 120;
   const auto input_in = [&](const fs::path& folder) {
     CaseInput in = valve_input(folder, steps, true);
-    in.coupling.augmented_solve = AugmentedSolve::bordered;
-    in.coupling.scheme = CouplingScheme::geometry_explicit;
+    configure(in);
     return in;
   };
   const RunResult full = run_case(input_in(reference.path()), false, 0);
   const CaseInput input = input_in(restarted.path());
   run_case(input, false, kill_step);
   const RunResult resumed = run_case(input, true, 0);
-  std::printf("valve, bordered, geometry-explicit: N = %ld, restart after %ld; theta in [%.3f, %.3f] deg; %.1f s, "
-              "%.1f s resumed\n",
-              steps, restart_step, full.theta_min, full.theta_max, full.seconds, resumed.seconds);
+  std::printf("%s: N = %ld, restart after %ld; theta in [%.3f, %.3f] deg; %.1f s, %.1f s resumed\n", name, steps,
+              restart_step, full.theta_min, full.theta_max, full.seconds, resumed.seconds);
   expect_same_files(reference.path(), restarted.path());
   EXPECT_EQ(full.accumulated, resumed.accumulated);
   EXPECT_LT(full.theta_min, 80.0);  // the window holds the leaflet's motion, not only its rest
 }
 
+// A protocol's defaults (coupling.scheme = geometry_explicit, coupling.augmented_solve =
+// bordered): the bordered solve keeps its own fluid factorisation and a cache of triangular
+// solves, both dropped at a checkpoint like the monolithic factors, so the restart is exact too.
+TEST(CheckpointRestart, ValveWithTheBorderedSolveAndTheExplicitSchemeRestartsBitIdentically) {
+  expect_exact_restart("valve_bordered", [](CaseInput& in) {
+    in.coupling.augmented_solve = AugmentedSolve::bordered;
+    in.coupling.scheme = CouplingScheme::geometry_explicit;
+  });
+}
+
 // The BDF2 fluid (time.integrator bdf2) with a protocol's defaults: the checkpoint carries u^{n-1}
 // and the last dt, so the restarted step is a BDF2 step with the same history.
 TEST(CheckpointRestart, ValveWithTheBdf2FluidRestartsBitIdentically) {
-  Folder reference("valve_bdf2_reference"), restarted("valve_bdf2_restarted");
-  const long steps = 120;
-  const auto input_in = [&](const fs::path& folder) {
-    CaseInput in = valve_input(folder, steps, true);
+  expect_exact_restart("valve_bdf2", [](CaseInput& in) {
     in.fluid.time_scheme = TimeScheme::bdf2;
     in.coupling.augmented_solve = AugmentedSolve::bordered;
     in.coupling.scheme = CouplingScheme::geometry_explicit;
-    return in;
-  };
-  const RunResult full = run_case(input_in(reference.path()), false, 0);
-  const CaseInput input = input_in(restarted.path());
-  run_case(input, false, kill_step);
-  const RunResult resumed = run_case(input, true, 0);
-  std::printf("valve, BDF2: N = %ld, restart after %ld; theta in [%.3f, %.3f] deg; %.1f s, %.1f s resumed\n", steps,
-              restart_step, full.theta_min, full.theta_max, full.seconds, resumed.seconds);
-  expect_same_files(reference.path(), restarted.path());
-  EXPECT_EQ(full.accumulated, resumed.accumulated);
-  EXPECT_LT(full.theta_min, 80.0);
+  });
 }
 
 // ---------------------------------------------------------------- the tube without valve
