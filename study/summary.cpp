@@ -1,6 +1,8 @@
 #include "study/summary.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "contract/atomic_file.hpp"
@@ -68,6 +70,66 @@ void attach_error_bars(const Protocol& protocol, json& cases, std::vector<CaseVa
   }
 }
 
+// How a case's recorded configuration differs from the one this build resolves: the keys the
+// recorded one lacks (added to the schema since the case ran), with this build's values, and the
+// keys whose value differs or that are gone.
+struct ConfigDifference {
+  json added = json::object();
+  std::vector<std::string> differing;
+};
+
+std::string dotted(const std::string& pointer) {  // "/time/integrator" -> "time.integrator"
+  std::string key = pointer.substr(1);
+  std::replace(key.begin(), key.end(), '/', '.');
+  return key;
+}
+
+ConfigDifference difference(const json& recorded, const json& resolved) {
+  const json was = recorded.flatten(), now = resolved.flatten();
+  ConfigDifference d;
+  for (const auto& [key, value] : was.items()) {
+    const auto it = now.find(key);
+    if (it == now.end())
+      d.differing.push_back(dotted(key) + " (was " + value.dump() + ", gone)");
+    else if (*it != value)
+      d.differing.push_back(dotted(key) + " (was " + value.dump() + ", now " + it->dump() + ")");
+  }
+  for (const auto& [key, value] : now.items())
+    if (!was.contains(key)) d.added[dotted(key)] = value;
+  return d;
+}
+
+// Why a case whose status does not match this build's configuration hash is, or is not, still
+// this protocol's case. Its case.json must be the configuration its status was computed with.
+// Then keys added to the schema since do not make it stale (`study report` with a newer build):
+// the results are those of the code that ran it. Any other difference does.
+void explain_other_hash(const fs::path& folder, const json& status, const json& resolved, json& entry) {
+  const std::string version = status.value("code_version", "");
+  json recorded;
+  try {
+    recorded = read_json_file(folder / "case.json").value("config", json());
+  } catch (const std::exception&) {
+  }
+  const auto stale = [&](const std::string& why) {
+    entry["status"] = name(CaseStatus::stale);
+    entry["reason"] = "the case folder holds another configuration" + why;
+  };
+  if (!recorded.is_object() || status.value("config_hash", "") != config_hash(recorded.dump(), version))
+    return stale(" (its case.json is not the configuration its status.json was computed with)");
+  const ConfigDifference d = difference(recorded, resolved);
+  if (!d.differing.empty()) {
+    std::string keys;
+    for (std::size_t k = 0; k < d.differing.size() && k < 4; ++k) keys += (k ? ", " : "") + d.differing[k];
+    if (d.differing.size() > 4) keys += ", and " + std::to_string(d.differing.size() - 4) + " more";
+    return stale(": " + keys + "; computed by code " + version);
+  }
+  std::string keys;
+  for (const auto& [key, value] : d.added.items()) keys += (keys.empty() ? "" : ", ") + key + " = " + value.dump();
+  entry["keys_added_since"] = d.added;
+  entry["reason"] = "computed by code " + version + ", which predates " + keys +
+                    " (this build's values; the results are that code's: a rerun recomputes the case)";
+}
+
 }  // namespace
 
 StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_file, const fs::path& output) {
@@ -89,10 +151,8 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
       // computed by the code version it records (a rerun recomputes cases of an older version).
       const std::string version = status.value("code_version", "");
       entry["code_version"] = version;
-      if (status.value("config_hash", "") != config_hash(spec.resolved.dump(), version)) {
-        entry["status"] = name(CaseStatus::stale);
-        entry["reason"] = "the case folder holds another configuration";
-      }
+      if (status.value("config_hash", "") != config_hash(spec.resolved.dump(), version))
+        explain_other_hash(folder, status, spec.resolved, entry);
       if (entry["status"] == name(CaseStatus::complete)) {
         const json indices = read_json_file(folder / "indices.json");
         json quantities = json::object(), clinical = json::object(), sensitivity = json::object();

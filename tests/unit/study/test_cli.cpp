@@ -8,8 +8,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "study/config_hash.hpp"
 
 namespace fs = std::filesystem;
 
@@ -170,6 +175,51 @@ TEST(StudyCli, ARerunWithOtherCodeMovesTheCompleteResultAsideInsteadOfDeletingIt
     EXPECT_NE(recomputed.find("\"complete\""), std::string::npos);
     EXPECT_EQ(recomputed.find("0.0.9+older"), std::string::npos);
     std::ofstream(status) << text;  // stale again for the second rerun
+  }
+  fs::remove_all(dir);
+}
+
+// `study report` with a newer build whose schema gained keys keeps the old build's complete cases
+// complete (their results are that code's, and the reason says which keys it predates); a recorded
+// value that differs from this build's resolution is stale, the key and both values named.
+TEST(StudyCli, AReportByANewerBuildKeepsCasesThatOnlyPredateNewKeys) {
+  using nlohmann::json;
+  const fs::path dir = fs::temp_directory_path() / ("avs_cli_newer_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string protocol = std::string(AVS_TEST_DATA_DIR) + "/mpi_small.json";
+  ASSERT_EQ(run(protocol + " -q --no-report -o " + dir.string()).code, 0);
+  const auto read = [](const fs::path& f) { return json::parse(std::ifstream(f)); };
+  // What an older build would have written: no time.integrator nor fluid.supg_tau, its version.
+  const auto record_as_older = [&](const std::string& name, const std::function<void(json&)>& edit) {
+    json c = read(dir / name / "case.json"), status = read(dir / name / "status.json");
+    edit(c["config"]);
+    c["code_version"] = status["code_version"] = "0.0.9+older";
+    c["config_hash"] = status["config_hash"] = study::config_hash(c["config"].dump(), "0.0.9+older");
+    std::ofstream(dir / name / "case.json") << c.dump(2);
+    std::ofstream(dir / name / "status.json") << status.dump(2);
+  };
+  record_as_older("stokes_fixed_deg_20", [](json& config) {
+    config["time"].erase("integrator");
+    config["fluid"].erase("supg_tau");
+  });
+  record_as_older("stokes_fixed_deg_45", [](json& config) { config["fluid"]["eta"] = 0.031; });
+  const Result r = run("report " + dir.string());
+  EXPECT_EQ(r.code, 1) << r.output;  // one stale case: not all complete
+  const json cases = read(dir / "summary.json").at("cases");
+  for (const json& c : cases) {
+    const std::string reason = c.at("reason");
+    if (c.at("name") == "stokes_fixed_deg_20") {
+      EXPECT_EQ(c.at("status"), "complete") << reason;
+      EXPECT_TRUE(c.at("keys_added_since").contains("time.integrator"));
+      EXPECT_TRUE(c.at("keys_added_since").contains("fluid.supg_tau"));
+      EXPECT_NE(reason.find("computed by code 0.0.9+older, which predates"), std::string::npos) << reason;
+      EXPECT_TRUE(c.contains("quantities"));
+    } else if (c.at("name") == "stokes_fixed_deg_45") {
+      EXPECT_EQ(c.at("status"), "stale");
+      EXPECT_NE(reason.find("fluid.eta (was 0.031, now 0.03)"), std::string::npos) << reason;
+    } else {
+      EXPECT_EQ(c.at("status"), "complete") << c.at("name");
+    }
   }
   fs::remove_all(dir);
 }
