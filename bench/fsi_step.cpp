@@ -5,10 +5,13 @@
 // constant relaxation. Each FSI variant with the bordered solve and the monolithic one (the
 // default: the augmented LU, refactorised in every step in which the leaflet moved).
 // Usage: fsi_step [n=32] [interval=10] [all|bordered|monolithic|both] [cycle|opening|short] [r=1]
+//                 [euler|bdf2]
 // (refactorisation interval of the linear solver; "all" adds constant relaxation,
 // bordered/monolithic run only that solve; "cycle" times steps 1..800, the whole first cycle with
 // its rest phases on the stops; "short" times steps 21..60 of the opening, for the fine meshes;
-// r > 1: the Gmsh channel with cells h / r in the leaflet's sweep)
+// r > 1: the Gmsh channel with cells h / r in the leaflet's sweep; the time scheme of fluid and
+// leaflet: euler = the engine's default (Euler, the transient SUPG τ), bdf2 = a protocol's (BDF2,
+// the steady τ))
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -28,6 +31,7 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 int first_step = 21, last_step = 220;  // the opening phase; "cycle": 1..800, the whole first cycle
+TimeScheme time_scheme = TimeScheme::euler;
 
 struct Timing {
   double mean_ms = 0, mean_iterations = 0;
@@ -42,9 +46,12 @@ Timing run(const Mesh& mesh, int interval, int kind, CouplingParams::Acceleratio
   bc.inlet_pressure = PaperPulse{};
   FluidParams fp;
   fp.linear_solver.refactorisation_interval = interval;
+  fp.time_scheme = time_scheme;
+  fp.supg_time_scale = time_scheme == TimeScheme::euler;
   FluidSolver fluid(mesh, fp, channel_boundaries(bc));
   RigidLeafletParams lp;
   lp.block_deg = 45;
+  lp.time_scheme = time_scheme;
   RigidLeaflet leaflet(lp);
   FsiParams params;
   params.scheme = kind == 2 ? CouplingScheme::geometry_explicit : CouplingScheme::implicit;
@@ -109,9 +116,11 @@ int main(int argc, char** argv) {
   const Mesh mesh = make_half_channel(mp);
   if (argc > 4 && std::string(argv[4]) == "cycle") first_step = 1, last_step = 800;
   if (argc > 4 && std::string(argv[4]) == "short") last_step = 60;
-  std::printf("h = 1/%d%s (%d vertices), refactorisation interval %d, steps %d..%d, mean per step\n", n,
+  if (argc > 6 && std::string(argv[6]) == "bdf2") time_scheme = TimeScheme::bdf2;
+  std::printf("h = 1/%d%s (%d vertices), refactorisation interval %d, steps %d..%d, %s, mean per step\n", n,
               r > 1.0 ? (", Gmsh, cells h/" + std::to_string(r) + " in the sweep").c_str() : "", mesh.num_vertices(),
-              interval, first_step, last_step);
+              interval, first_step, last_step,
+              time_scheme == TimeScheme::bdf2 ? "BDF2, steady SUPG tau" : "Euler, transient SUPG tau");
   std::printf("| variant | step [ms] | / fluid-only | coupling iterations (mean, max) | solves per step | GMRES per solve | factorisations | sparse column solves per step |\n|---|---|---|---|---|---|---|---|\n");
   const Timing fluid = run(mesh, interval, 0, CouplingParams::Acceleration::aitken, 0);
   const Timing direct = run(mesh, 1, 0, CouplingParams::Acceleration::aitken, 0);

@@ -155,9 +155,10 @@ std::vector<Parameter> build_schema() {
               {"fluid.convection", true, "", "", "Navier–Stokes (true) or Stokes (false)", "false for time.mode steady"}),
       boolean(&C::fluid, &FluidConfig::supg, {"fluid.supg", true, "", "", "SUPG stabilisation of the convection"}),
       choice(&C::fluid, &FluidConfig::supg_tau, {{"transient", SupgTauKind::transient}, {"steady", SupgTauKind::steady}},
-             {"fluid.supg_tau", "transient", "", "",
-              "the SUPG parameter τ = (τ_t⁻² + (2|w|/h)² + (4ν/h²)²)^(-1/2): transient with τ_t = dt/2 (the usual form; "
-              "τ then depends on dt and so does the solution, at first order), steady without it (docs/numerics.md)"}),
+             {"fluid.supg_tau", "steady", "", "",
+              "the SUPG parameter τ = (τ_t⁻² + (2|w|/h)² + (4ν/h²)²)^(-1/2): steady without τ_t (the default: the "
+              "solution has a limit as dt → 0), or transient with τ_t = dt/2 (the usual form and the paper's; τ then "
+              "depends on dt and so does the solution, at first order; docs/numerics.md)"}),
       number(&C::fluid, &FluidConfig::pressure_stabilisation,
              {"fluid.pressure_stabilisation", 0.01, "[1e-6, inf)", "1",
               "Brezzi–Pitkäranta α (P1/P1 needs it: without it the matrix is singular; 1e-300 is, for UMFPACK)"}),
@@ -244,10 +245,11 @@ std::vector<Parameter> build_schema() {
               "steady: fluid.convection false, valve.mode fixed or none, inlet.kind constant"}),
       number(&C::time, &TimeConfig::dt, {"time.dt", 1e-3, "(0, 0.1]", "s", "time step"}),
       choice(&C::time, &TimeConfig::integrator, {{"euler", TimeIntegratorKind::euler}, {"bdf2", TimeIntegratorKind::bdf2}},
-             {"time.integrator", "euler", "", "",
-              "the time derivative of the fluid and the leaflet: semi-implicit Euler with the leaflet's mid-point scheme (first "
-              "order, the paper's) or BDF2 for both, with extrapolated convection (second order; its first step, and the "
-              "leaflet's step off a stop, are Euler steps; docs/numerics.md)"}),
+             {"time.integrator", "bdf2", "", "",
+              "the time derivative of the fluid and the leaflet: BDF2 for both, with extrapolated convection (second "
+              "order, the default; its first step, a step after a change of dt and the leaflet's step off a stop are "
+              "first-order steps), or semi-implicit Euler with the leaflet's mid-point scheme (first order, the paper's; "
+              "docs/numerics.md)"}),
       integer(&C::time, &TimeConfig::cycles, {"time.cycles", 5, "[1, 1000]", "1", "simulated periods of the pulse"}),
       number(&C::time, &TimeConfig::periodicity,
              {"time.periodicity", 0.0, "[0, 0.5]", "1",

@@ -32,8 +32,18 @@ struct PaperFsiOptions {
   int max_coupling_iterations = 50;
   bool sinus = false;  // the aortic-sinus wall of Test 2 (SPEC §5 defaults)
   double leaflet_refinement = 1.0;  // > 1: the Gmsh channel with cells h / this in the leaflet's sweep
+  // The fluid's and the leaflet's time scheme, and the SUPG τ with or without its 2/dt: the
+  // engine's defaults are the paper's (Euler, transient τ); a protocol's are BDF2 with the steady τ.
   engine::TimeScheme time_scheme = engine::TimeScheme::euler;
+  bool supg_time_scale = true;
 };
+
+// The study's defaults (time.integrator = bdf2, fluid.supg_tau = steady) on these options.
+inline PaperFsiOptions with_protocol_time_defaults(PaperFsiOptions o) {
+  o.time_scheme = engine::TimeScheme::bdf2;
+  o.supg_time_scale = false;
+  return o;
+}
 
 inline std::vector<FsiSample> run_paper_fsi(const PaperFsiOptions& o) {
   using namespace engine;
@@ -48,9 +58,11 @@ inline std::vector<FsiSample> run_paper_fsi(const PaperFsiOptions& o) {
   bc.inlet_pressure = pulse;
   FluidParams fluid_params;
   fluid_params.time_scheme = o.time_scheme;
+  fluid_params.supg_time_scale = o.supg_time_scale;
   FluidSolver fluid(mesh, fluid_params, channel_boundaries(bc));
   RigidLeafletParams lp;
   lp.block_deg = o.block_deg;
+  lp.time_scheme = o.time_scheme;
   RigidLeaflet leaflet(lp);
   FsiParams fp;
   fp.scheme = o.scheme;

@@ -285,11 +285,14 @@ TEST(CheckpointRestart, ValveWithTheBorderedSolveAndTheExplicitSchemeRestartsBit
   });
 }
 
-// The BDF2 fluid (time.integrator bdf2) with a protocol's defaults: the checkpoint carries u^{n-1}
-// and the last dt, so the restarted step is a BDF2 step with the same history.
+// A protocol's time defaults: BDF2 for fluid and leaflet (time.integrator bdf2), the steady SUPG
+// τ. The checkpoint carries u^{n-1}, ω^{n-1}, θ^{n-1} and the last dt, so the restarted step is a
+// BDF2 step with the same history.
 TEST(CheckpointRestart, ValveWithTheBdf2FluidRestartsBitIdentically) {
   expect_exact_restart("valve_bdf2", [](CaseInput& in) {
     in.fluid.time_scheme = TimeScheme::bdf2;
+    in.fluid.supg_time_scale = false;
+    in.structure->time_scheme = TimeScheme::bdf2;
     in.coupling.augmented_solve = AugmentedSolve::bordered;
     in.coupling.scheme = CouplingScheme::geometry_explicit;
   });

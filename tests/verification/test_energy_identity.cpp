@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <tuple>
 
 #include "engine/fluid/fluid_solver.hpp"
 #include "engine/fluid/pressure_pulse.hpp"
@@ -20,11 +21,14 @@ struct CycleTotals {
 
 }  // namespace
 
-class EnergyIdentityPaperTube : public ::testing::TestWithParam<int> {};
+class EnergyIdentityPaperTube : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 
-// Parameter: the refactorisation interval (1: direct solve every step; 10: GMRES preconditioned
-// by the LU of every 10th step, tolerance 1e-12).
-INSTANTIATE_TEST_SUITE_P(RefactorisationInterval, EnergyIdentityPaperTube, ::testing::Values(1, 10));
+// Parameters: the refactorisation interval (1: direct solve every step; 10: GMRES preconditioned
+// by the LU of every 10th step, tolerance 1e-12), and the time scheme: the engine's default
+// (false: Euler, the transient SUPG τ) or a protocol's (true: BDF2, the steady τ; its history
+// energy is named in P_num).
+INSTANTIATE_TEST_SUITE_P(RefactorisationIntervalAndScheme, EnergyIdentityPaperTube,
+                         ::testing::Combine(::testing::Values(1, 10), ::testing::Bool()));
 
 TEST_P(EnergyIdentityPaperTube, ClosesEveryStepOverOneCycle) {
   ChannelMeshParams mp;
@@ -33,7 +37,11 @@ TEST_P(EnergyIdentityPaperTube, ClosesEveryStepOverOneCycle) {
   ChannelBoundaryOptions bc;
   bc.inlet_pressure = PaperPulse{};
   FluidParams fluid;
-  fluid.linear_solver.refactorisation_interval = GetParam();
+  fluid.linear_solver.refactorisation_interval = std::get<0>(GetParam());
+  if (std::get<1>(GetParam())) {
+    fluid.time_scheme = TimeScheme::bdf2;
+    fluid.supg_time_scale = false;
+  }
   FluidSolver solver(mesh, fluid, channel_boundaries(bc));
   const double dt = 1e-3;
   CycleTotals total;

@@ -76,6 +76,13 @@ TEST(FsiDynamics, PulseOpensTheValveToItsStopAndClosesIt) {
   expect_opens_to_its_stop_and_closes(test_support::run_paper_fsi(o), true);
 }
 
+// The same with a protocol's time defaults (BDF2 for fluid and leaflet, the steady SUPG τ): the
+// scheme the study runs keeps the paper's opening, stops, closing and energy identity.
+TEST(FsiDynamics, TheSameWithBdf2AndTheSteadySupgTau) {
+  const test_support::PaperFsiOptions o = test_support::with_protocol_time_defaults({});
+  expect_opens_to_its_stop_and_closes(test_support::run_paper_fsi(o), true);
+}
+
 // The same on the unstructured Gmsh channel refined in the leaflet's sweep (cells h/2 there): the
 // moving leaflet, its enrichment, its stops and the energy identity do not depend on a structured
 // mesh. On this coarse mesh (h = 1/16 away from the leaflet) the forward flow decelerates less

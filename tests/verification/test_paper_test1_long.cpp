@@ -9,10 +9,17 @@
 
 #include "support/paper_fsi.hpp"
 
-TEST(PaperTest1Long, PlateausDissipationOrderingAndEnergyIdentity) {
+// Parameter: the paper's time scheme (false: Euler, the transient SUPG τ) or a protocol's
+// default (true: BDF2 for fluid and leaflet, the steady τ).
+class PaperTest1Long : public ::testing::TestWithParam<bool> {};
+INSTANTIATE_TEST_SUITE_P(TimeScheme, PaperTest1Long, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "Bdf2SteadyTau" : "EulerTransientTau"; });
+
+TEST_P(PaperTest1Long, PlateausDissipationOrderingAndEnergyIdentity) {
   std::vector<double> last_cycle_dissipation;
   for (double block : {10.0, 20.0, 45.0}) {
     test_support::PaperFsiOptions o;
+    if (GetParam()) o = test_support::with_protocol_time_defaults(o);
     o.h = 1.0 / 16;
     o.block_deg = block;
     o.t_end = 4.0;
