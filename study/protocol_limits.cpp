@@ -2,6 +2,7 @@
 // building anything: the only allocation is one frame per nesting level, bounded by the limit.
 #include "study/protocol_limits.hpp"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,13 @@ std::string path_of(const std::vector<Frame>& frames, std::size_t count) {
   return path;
 }
 
+// The first bytes of an over-long key, cut at a UTF-8 character boundary, with an ellipsis.
+std::string shortened(std::string_view key) {
+  std::size_t n = std::min<std::size_t>(key.size(), 32);
+  while (n > 0 && n < key.size() && (static_cast<unsigned char>(key[n]) & 0xC0) == 0x80) --n;
+  return std::string(key.substr(0, n)) + "…";
+}
+
 [[noreturn]] void refuse(const std::string& path, const std::string& reason) {
   throw ProtocolError(path, std::nullopt, reason);
 }
@@ -44,8 +52,10 @@ void check_text_limits(std::string_view text) {
       end = std::min(end, text.size());
       const std::size_t length = end - i - 1;
       const bool is_key = !frames.empty() && !frames.back().is_array && frames.back().expect_key;
-      if (length > ReaderLimits::string_bytes) {
-        const std::string where = path_of(frames, is_key ? frames.size() - 1 : frames.size());
+      // A bare string outside any object is not a protocol: the object check refuses it later.
+      if (length > ReaderLimits::string_bytes && !frames.empty()) {
+        std::string where = path_of(frames, is_key ? frames.size() - 1 : frames.size());
+        if (where.empty()) where = shortened(text.substr(i + 1, length));  // a top-level key names itself
         refuse(where, std::string(is_key ? "a key" : "a string") + " of " + std::to_string(length) +
                           " bytes: at most " + std::to_string(ReaderLimits::string_bytes) + " are allowed");
       }
@@ -65,7 +75,7 @@ void check_text_limits(std::string_view text) {
       Frame& top = frames.back();
       if (!top.is_array) {
         top.expect_key = true;
-      } else if (++top.index >= ReaderLimits::array_elements) {
+      } else if (++top.index >= ReaderLimits::array_elements && frames.size() > 1) {  // a top-level array is no protocol
         refuse(path_of(frames, frames.size() - 1), "an array of more than " +
                                                        std::to_string(ReaderLimits::array_elements) +
                                                        " elements: at most " +

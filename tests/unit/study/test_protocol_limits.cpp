@@ -79,6 +79,13 @@ TEST(ReaderLimits, FileStringAndArraySizesAreBounded) {
   const Refusal key = read_json({{"base", {{std::string(5000, 'k'), 1}}}});
   EXPECT_EQ(key.path, "base") << key.message;
   EXPECT_TRUE(contains(key.message, "a key of 5000 bytes")) << key.message;
+  // A top-level key has no enclosing path: it names its first 32 bytes (found by the fuzzer).
+  const Refusal top = read_json({{std::string(4103, 't'), 1}});
+  EXPECT_EQ(top.path, std::string(32, 't') + "…") << top.message;
+  EXPECT_TRUE(contains(top.message, "a key of 4103 bytes")) << top.message;
+  // A bare over-long string is not a protocol, whatever its length.
+  const Refusal bare = read_text("\"" + std::string(5000, 's') + "\"");
+  EXPECT_TRUE(contains(bare.message, "a protocol must be a JSON object")) << bare.message;
   // An escaped quote does not end the string: the string stays one token.
   EXPECT_FALSE(read_json({{"description", "a \"quoted\" [ { word"}}).refused);
 
@@ -87,6 +94,7 @@ TEST(ReaderLimits, FileStringAndArraySizesAreBounded) {
   const Refusal long_array = read_json({{"base", {{"output", {{"snapshot_times", array}}}}}});
   EXPECT_EQ(long_array.path, "base.output.snapshot_times") << long_array.message;
   EXPECT_TRUE(contains(long_array.message, "more than 10000 elements")) << long_array.message;
+  EXPECT_TRUE(contains(read_json(array).message, "a protocol must be a JSON object")) << read_json(array).message;
 }
 
 TEST(ReaderLimits, ASweepsCaseCountIsAProductCheckedBeforeExpansion) {
