@@ -9,6 +9,7 @@
 #include "engine/run/channel_flow.hpp"
 #include "engine/run/fsi_solver.hpp"
 #include "engine/structure/rigid_leaflet.hpp"
+#include "support/protocol_time_defaults.hpp"
 
 namespace test_support {
 
@@ -38,10 +39,11 @@ struct PaperFsiOptions {
   bool supg_time_scale = true;
 };
 
-// The study's defaults (time.integrator = bdf2, fluid.supg_tau = steady) on these options.
+// A protocol's time defaults (today BDF2 with the steady τ) on these options.
 inline PaperFsiOptions with_protocol_time_defaults(PaperFsiOptions o) {
-  o.time_scheme = engine::TimeScheme::bdf2;
-  o.supg_time_scale = false;
+  const ProtocolTimeDefaults d = protocol_time_defaults();
+  o.time_scheme = d.scheme;
+  o.supg_time_scale = d.supg_time_scale;
   return o;
 }
 

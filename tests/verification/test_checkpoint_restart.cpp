@@ -28,6 +28,7 @@
 #include "engine/run/run.hpp"
 #include "engine/run/series_writer.hpp"
 #include "engine/structure/rigid_leaflet.hpp"
+#include "support/protocol_time_defaults.hpp"
 
 using namespace engine;
 namespace fs = std::filesystem;
@@ -289,10 +290,11 @@ TEST(CheckpointRestart, ValveWithTheBorderedSolveAndTheExplicitSchemeRestartsBit
 // τ. The checkpoint carries u^{n-1}, ω^{n-1}, θ^{n-1} and the last dt, so the restarted step is a
 // BDF2 step with the same history.
 TEST(CheckpointRestart, ValveWithTheBdf2FluidRestartsBitIdentically) {
-  expect_exact_restart("valve_bdf2", [](CaseInput& in) {
-    in.fluid.time_scheme = TimeScheme::bdf2;
-    in.fluid.supg_time_scale = false;
-    in.structure->time_scheme = TimeScheme::bdf2;
+  const test_support::ProtocolTimeDefaults defaults = test_support::protocol_time_defaults();
+  ASSERT_EQ(defaults.scheme, TimeScheme::bdf2);
+  expect_exact_restart("valve_bdf2", [&](CaseInput& in) {
+    in.fluid.time_scheme = in.structure->time_scheme = defaults.scheme;
+    in.fluid.supg_time_scale = defaults.supg_time_scale;
     in.coupling.augmented_solve = AugmentedSolve::bordered;
     in.coupling.scheme = CouplingScheme::geometry_explicit;
   });

@@ -10,6 +10,7 @@
 #include "engine/fluid/pressure_pulse.hpp"
 #include "engine/mesh/structured_mesher.hpp"
 #include "engine/run/channel_flow.hpp"
+#include "support/protocol_time_defaults.hpp"
 
 using namespace engine;
 
@@ -39,8 +40,9 @@ TEST_P(EnergyIdentityPaperTube, ClosesEveryStepOverOneCycle) {
   FluidParams fluid;
   fluid.linear_solver.refactorisation_interval = std::get<0>(GetParam());
   if (std::get<1>(GetParam())) {
-    fluid.time_scheme = TimeScheme::bdf2;
-    fluid.supg_time_scale = false;
+    const test_support::ProtocolTimeDefaults defaults = test_support::protocol_time_defaults();
+    fluid.time_scheme = defaults.scheme;
+    fluid.supg_time_scale = defaults.supg_time_scale;
   }
   FluidSolver solver(mesh, fluid, channel_boundaries(bc));
   const double dt = 1e-3;
