@@ -182,7 +182,7 @@ std::vector<std::string> quantity_keys(const StudyData& study) {
 std::string quality_rows(const std::vector<const CaseData*>& cases, bool link) {
   std::string h = "<div class=\"table-wrap\"><table>\n<tr><th>case</th><th>leakage max<br><small>S(p,p)/(p_in Q_in)</small></th>"
                   "<th>energy residual max</th><th>coupling iterations<br><small>max / mean</small></th>"
-                  "<th>multiplier condition max</th><th>periodicity</th><th>aorta plateau</th><th>warnings</th></tr>\n";
+                  "<th>multiplier condition max</th><th>periodicity<br><small>&int;P<sub>visc</sub> dt, last cycle vs the one before</small></th><th>aorta plateau</th><th>warnings</th></tr>\n";
   for (const CaseData* c : cases) {
     const Json& q = quality_of(*c);
     h += "<tr><td>" + (link ? case_link(*c) : esc(c->name)) + "</td>";
@@ -191,7 +191,13 @@ std::string quality_rows(const std::vector<const CaseData*>& cases, bool link) {
     h += "<td class=\"num\">" + html_number(num_of(q, "coupling_iterations_max")) + " / " +
          html_number(num_of(q, "coupling_iterations_mean"), 3) + "</td>";
     h += "<td class=\"num\">" + html_number(num_of(q, "multiplier_condition_max")) + "</td>";
-    h += "<td class=\"num\">" + html_number(num_of(q, "periodicity")) + "</td>";
+    // The dissipation's change from the cycle before and from the one two before (an alternating
+    // response), and the period a periodicity stop found (2: the indices are two cycles' mean).
+    h += "<td class=\"num\">" + html_number(num_of(q, "periodicity"));
+    if (std::isfinite(num_of(q, "periodicity_two_apart")))
+      h += "<br><small>two apart: " + html_number(num_of(q, "periodicity_two_apart")) + "</small>";
+    if (num_of(q, "period_cycles") == 2) h += "<br><strong>period of 2 cycles: indices are their mean</strong>";
+    h += "</td>";
     if (q.contains("aorta_plateau") && q["aorta_plateau"].is_object()) {
       const bool ok = q["aorta_plateau"].value("ok", false);
       h += std::string("<td class=\"") + (ok ? "good" : "warn") + "\">" + (ok ? "ok" : "<strong>warning</strong>") +

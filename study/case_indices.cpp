@@ -188,6 +188,32 @@ double section_width(const CaseConfig& config, double x) {
   return 2.0 * detail::wall_height(g, x);
 }
 
+nlohmann::json severity_of(const nlohmann::json& quantities, double area_v) {
+  using nlohmann::json;
+  const auto value = [&](const char* key, const char* field = "value") {
+    const json& v = quantities.at(key).at(field);
+    return v.is_number() ? v.get<double>() : nan;
+  };
+  const double v_jet = indices::units::to_m_per_s(value("v_vc_peak"));
+  const auto gradient_class = indices::classify_gradient(indices::units::to_mmHg(value("tpg_doppler_mean")), v_jet);
+  json severity{{"tpg", {{"class", indices::to_string(gradient_class.grade)}, {"reason", gradient_class.reason}}}};
+  const double eoa_cm2 = value("eoa_doppler", "clinical");
+  if (std::isfinite(eoa_cm2) && eoa_cm2 > 0) {
+    const auto area_class = indices::classify_area(eoa_cm2, v_jet);
+    severity["eoa"] = {{"class", indices::to_string(area_class.grade)}, {"reason", area_class.reason}};
+  } else {
+    severity["eoa"] = {{"class", "n/a"}, {"reason", "no Doppler EOA"}};
+  }
+  // The scale-free classes: the velocity ratio and the true effective area over the upstream area.
+  const auto ratio_class = [&](double ratio, const char* what) -> json {
+    if (!(std::isfinite(ratio) && ratio > 0)) return {{"class", "n/a"}, {"reason", std::string("no ") + what}};
+    return {{"class", indices::to_string(indices::classify_velocity_ratio(ratio).grade)}, {"reason", ""}};
+  };
+  severity["dvi"] = ratio_class(value("dvi"), "velocity ratio");
+  severity["eoa_ratio"] = ratio_class(value("eoa_true_jet") / area_v, "true jet area");
+  return severity;
+}
+
 nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan, const CsvTable& sections,
                                const CsvTable& series, double t_end) {
   using nlohmann::json;
@@ -273,23 +299,7 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
                      {"el_true_over_tpg_net", number(all["el_true"] / all["tpg_net_mean"])},
                      {"simplified_over_doppler", number(all["tpg_simplified_mean"] / all["tpg_doppler_mean"])}};
 
-  const double v_jet = indices::units::to_m_per_s(all["v_vc_peak"]);
-  const auto gradient_class = indices::classify_gradient(indices::units::to_mmHg(all["tpg_doppler_mean"]), v_jet);
-  json severity{{"tpg", {{"class", indices::to_string(gradient_class.grade)}, {"reason", gradient_class.reason}}}};
-  const double eoa_cm2 = quantities["eoa_doppler"]["clinical"].is_number() ? quantities["eoa_doppler"]["clinical"].get<double>() : nan;
-  if (std::isfinite(eoa_cm2) && eoa_cm2 > 0) {
-    const auto area_class = indices::classify_area(eoa_cm2, v_jet);
-    severity["eoa"] = {{"class", indices::to_string(area_class.grade)}, {"reason", area_class.reason}};
-  } else {
-    severity["eoa"] = {{"class", "n/a"}, {"reason", "no Doppler EOA"}};
-  }
-  // The scale-free classes: the velocity ratio and the true effective area over the upstream area.
-  const auto ratio_class = [&](double ratio, const char* what) -> json {
-    if (!(std::isfinite(ratio) && ratio > 0)) return {{"class", "n/a"}, {"reason", std::string("no ") + what}};
-    return {{"class", indices::to_string(indices::classify_velocity_ratio(ratio).grade)}, {"reason", ""}};
-  };
-  severity["dvi"] = ratio_class(all["dvi"], "velocity ratio");
-  severity["eoa_ratio"] = ratio_class(all["eoa_true_jet"] / area_v, "true jet area");
+  const json severity = severity_of(quantities, area_v);
 
   // Energy over the last cycle [erg/cm] (every term of SPEC §3).
   json energy{{"inlet", integral(&S::P_in)},          {"outlet", integral(&S::P_out)},
@@ -326,7 +336,20 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
     if (!steady && cycle_begin - period > -1e-9) {
       const Waveform previous = series_wave(series, &S::P_visc, cycle_begin - period, cycle_begin);
       const double last = integral(&S::P_visc), before = trapezoid(previous);
-      quality["periodicity"] = number(std::abs(last - before) / std::abs(last));
+      const double one_apart = std::abs(last - before) / std::abs(last);
+      quality["periodicity"] = number(one_apart);
+      // A response with a period of two cycles alternates: the cycle two before agrees better.
+      quality["periodicity_two_apart"] = nullptr;
+      if (cycle_begin - 2 * period > -1e-9) {
+        const double two_before = trapezoid(series_wave(series, &S::P_visc, cycle_begin - 2 * period, cycle_begin - period));
+        const double two_apart = std::abs(last - two_before) / std::abs(last);
+        quality["periodicity_two_apart"] = number(two_apart);
+        if (config.time.periodicity <= 0 && one_apart > 0.01 && two_apart < one_apart / 3)
+          warnings.push_back("the cycles alternate: the last cycle's dissipation differs by " + engine::to_text(100 * one_apart) +
+                             " % from the one before but by " + engine::to_text(100 * two_apart) +
+                             " % from the one two before; the response may have a period of two cycles, which one "
+                             "cycle's indices do not represent (time.periodicity > 0 detects it and averages the two)");
+      }
     } else {
       quality["periodicity"] = nullptr;
       if (!steady) warnings.push_back("one cycle only: periodicity not checked (the first cycle starts from rest)");

@@ -23,6 +23,10 @@ double section_width(const CaseConfig& config, double x);
 nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan, const contract::CsvTable& sections,
                                const contract::CsvTable& series, double t_end);
 
+// The severity classes (indices.json "severity") of the quantities of an indices.json, A_V the
+// ventricle section's width.
+nlohmann::json severity_of(const nlohmann::json& quantities, double area_v);
+
 // The indices a periodicity stop compares between consecutive cycles (time.periodicity).
 const std::vector<std::string>& periodicity_quantities();
 // The largest relative change of those quantities between two indices.json objects (NaN when

@@ -14,6 +14,7 @@
 #include "contract/case_status.hpp"
 #include "contract/csv.hpp"
 #include "study/case_indices.hpp"
+#include "study/cycle_period.hpp"
 #include "study/cycle_watch.hpp"
 #include "study/code_version.hpp"
 #include "study/config_hash.hpp"
@@ -266,14 +267,16 @@ CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress) {
     const double t_end = contract::column(series, &contract::StepRecord::t).back();
     json indices = compute_indices(config, plan_sections(config), sections, series, t_end);
     if (config.time.periodicity > 0) {
-      double change = NAN;
-      try {
-        change = cycle_change(compute_indices(config, plan_sections(config), sections, series, t_end - inlet_period(config)),
-                              indices);
-      } catch (const std::exception&) {
-      }
-      indices["quality"]["cycle_change"] = std::isfinite(change) ? json(change) : json(nullptr);
-      indices["quality"]["periodic"] = std::isfinite(change) && change <= config.time.periodicity;
+      // The same assessment as the stop's (CycleWatch): a period of two cycles takes their mean.
+      const auto cycles = last_cycles_indices(config, plan_sections(config), sections, series, t_end, 4);
+      const CyclePeriod period = assess_period(cycles, config.time.periodicity);
+      if (period.cycles == 2) indices = mean_over_two_cycles(cycles[cycles.size() - 2], indices);
+      json& quality = indices["quality"];
+      quality["cycle_change"] = std::isfinite(period.change_one_apart) ? json(period.change_one_apart) : json(nullptr);
+      quality["cycle_change_two_apart"] =
+          std::isfinite(period.change_two_apart) ? json(period.change_two_apart) : json(nullptr);
+      quality["period_cycles"] = period.cycles > 0 ? json(period.cycles) : json(nullptr);
+      quality["periodic"] = period.cycles > 0;
     }
     indices["case"] = job.spec.name;
     indices["grade"] = job.spec.grade ? json(*job.spec.grade) : json(nullptr);

@@ -1,5 +1,6 @@
 #include "study/cycle_watch.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "contract/csv.hpp"
@@ -20,26 +21,22 @@ void CycleWatch::on_step(const engine::StepView& step) {
   if (config_.time.periodicity <= 0 || period_steps_ <= 0 || n % period_steps_ != 0) return;
   const long cycle = n / period_steps_;
   if (cycle < config_.time.min_cycles) return;
-  // The two cycles' indices from the rows written so far (flushed at every record).
+  // The recorded cycles' indices from the rows written so far (flushed at every record).
   const contract::CsvTable sections = contract::read_csv(folder_ / "sections.csv.partial");
   const contract::CsvTable series = contract::read_csv(folder_ / "series.csv.partial");
-  const double period = inlet_period(config_);
-  try {
-    const auto last = compute_indices(config_, plan_, sections, series, step.record.t);
-    const auto previous = compute_indices(config_, plan_, sections, series, step.record.t - period);
-    last_change_ = cycle_change(previous, last);
-  } catch (const std::exception&) {  // a cycle without ejection (no index): not periodic yet
-    last_change_.reset();
-  }
-  finished_ = last_change_ && *last_change_ <= config_.time.periodicity;
+  const int recorded = static_cast<int>(std::min<long>(4, cycle - config_.time.min_cycles + 2));
+  const auto cycles = last_cycles_indices(config_, plan_, sections, series, step.record.t, recorded);
+  period_ = assess_period(cycles, config_.time.periodicity);
+  finished_ = period_.cycles > 0;
 }
 
 std::vector<double> CycleWatch::saved_state() const {
-  return last_change_ ? std::vector<double>{*last_change_} : std::vector<double>{};
+  return {period_.change_one_apart, period_.change_two_apart, static_cast<double>(period_.cycles)};
 }
 
 void CycleWatch::restore_state(std::span<const double> state) {
-  if (!state.empty()) last_change_ = state[0];
+  if (state.size() != 3) return;  // a checkpoint before the first check
+  period_ = {state[0], state[1], static_cast<int>(state[2])};
 }
 
 }  // namespace study

@@ -1,16 +1,17 @@
 #pragma once
 // Cycles until periodic (time.periodicity > 0): an observer that, at the end of every cycle from
-// time.min_cycles on, computes the indices of the cycle just ended and of the one before from the
-// case's files as written so far (series.csv.partial, sections.csv.partial: the section recorder
-// must come before it among the observers) and ends the run when the periodicity quantities of
-// the two agree within the tolerance (case_indices.hpp, cycle_change). time.cycles stays the most.
+// time.min_cycles on, computes the indices of the last four cycles (those recorded: from cycle
+// min_cycles - 1 on) from the case's files as written so far (series.csv.partial,
+// sections.csv.partial: the section recorder must come before it among the observers) and ends
+// the run when the response is periodic within the tolerance, with a period of one cycle or of
+// two (cycle_period.hpp). time.cycles stays the most.
 #include <filesystem>
-#include <optional>
 #include <span>
 #include <vector>
 
 #include "engine/run/observer.hpp"
 #include "study/case_config.hpp"
+#include "study/cycle_period.hpp"
 #include "study/section_plan.hpp"
 
 namespace study {
@@ -21,8 +22,8 @@ class CycleWatch final : public engine::Observer {
   void on_start(const engine::RunStart& start) override;
   void on_step(const engine::StepView& step) override;
   bool finished() const override { return finished_; }
-  // The change of the last check: the largest relative change between the last two cycles.
-  std::optional<double> last_change() const { return last_change_; }
+  // The assessment of the last check.
+  const CyclePeriod& last_period() const { return period_; }
   std::vector<double> saved_state() const override;
   void restore_state(std::span<const double> state) override;
 
@@ -32,7 +33,7 @@ class CycleWatch final : public engine::Observer {
   SectionPlan plan_;
   long period_steps_ = 0;
   bool finished_ = false;
-  std::optional<double> last_change_;
+  CyclePeriod period_;
 };
 
 }  // namespace study

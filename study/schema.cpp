@@ -253,7 +253,7 @@ std::vector<Parameter> build_schema() {
       integer(&C::time, &TimeConfig::cycles, {"time.cycles", 5, "[1, 1000]", "1", "simulated periods of the pulse"}),
       number(&C::time, &TimeConfig::periodicity,
              {"time.periodicity", 0.0, "[0, 0.5]", "1",
-              "stop when the compared indices of two consecutive cycles agree within this relative tolerance (0: run time.cycles cycles)",
+              "stop when the compared indices of two consecutive cycles agree within this relative tolerance, or those of every cycle and the one two before over the last four (a period of two cycles, whose indices are then the mean of the two; 0: run time.cycles cycles)",
               "0 unless transient with a periodic inlet (paper_pulse or ejection_flow)"}),
       integer(&C::time, &TimeConfig::min_cycles,
               {"time.min_cycles", 2, "[2, 1000]", "1", "cycles run before the periodicity is checked", "≤ time.cycles when time.periodicity > 0"}),

@@ -117,7 +117,7 @@ TEST_F(StudyContract, SummaryCsvHasTheDocumentedColumns) {
   std::vector<std::string> expected{"case", "grade", "status", "runtime_s"};
   for (const contract::QuantityInfo& q : contract::kQuantities) expected.emplace_back(q.key);
   for (const char* k : {"severity_tpg", "severity_eoa", "severity_dvi", "severity_eoa_ratio", "leakage_max", "energy_residual_max", "coupling_iterations_max",
-                        "periodicity", "reason"})
+                        "periodicity", "period_cycles", "reason"})
     expected.emplace_back(k);
   EXPECT_EQ(header_of(output_ / "summary.csv"), expected);
   std::ifstream in(output_ / "summary.csv");
@@ -282,7 +282,8 @@ TEST(StudyLimits, AWallTimeLimitFailsTheCaseWithItsReason) {
 // from cycle k - 1's by at most the tolerance, or after time.cycles. Checked on the files: every
 // earlier cycle j (min_cycles <= j < k) changed by more than the tolerance, cycle k by at most it
 // (a loose tolerance: the flow from rest settles within 4 cycles of the short pulse); a tolerance
-// no run meets runs all cycles. indices.json reports the cycles and the change reached.
+// no run meets runs all cycles. indices.json reports the cycles, the change reached and the
+// period found (tests/unit/study/test_cycle_period.cpp: the period of two cycles).
 TEST(StudyPeriodicity, ACaseStopsAtTheFirstCycleThatAgreesWithTheOneBefore) {
   for (const double tolerance : {0.5, 1e-12}) {
     json protocol = short_pulse_protocol();
@@ -308,7 +309,11 @@ TEST(StudyPeriodicity, ACaseStopsAtTheFirstCycleThatAgreesWithTheOneBefore) {
                                           compute_indices(spec.config, plan, sections, series, 0.1 * j));
       EXPECT_GT(earlier, tolerance) << "cycle " << j << " already agreed with the one before";
     }
+    // With at most four cycles a period of two can only be found at the fourth: the loose tolerance
+    // settles with period 1 before, the strict one with neither.
     EXPECT_EQ(indices.at("quality").at("periodic").get<bool>(), change <= tolerance);
+    EXPECT_EQ(indices.at("quality").at("period_cycles"), change <= tolerance ? json(1) : json(nullptr));
+    EXPECT_EQ(indices.at("quality").at("cycle_change_two_apart").is_number(), cycles >= 4);
     if (tolerance == 0.5) {
       EXPECT_LT(cycles, 4);
       EXPECT_LE(change, tolerance);
