@@ -8,6 +8,7 @@
 # Usage: python3 scripts/dt_table.py RESULTS/summary.json
 import json
 import math
+import os
 import re
 import sys
 
@@ -15,16 +16,17 @@ KEYS = ['el_true', 'dissipation_cycle', 'tpg_catheter_mean', 'tpg_net_mean', 'tp
         'eoa_gorlin_net', 'eoa_gorlin_vc', 'eoa_true_jet', 'el_garcia', 'elco', 'forward_volume', 'regurgitant_fraction']
 
 summary = json.load(open(sys.argv[1]))
+study_dir = os.path.dirname(os.path.abspath(sys.argv[1]))
 runs = {}  # (scheme, case) -> {dt: quantities}
 for c in summary['cases']:
     name = c['name']
     dt = re.search(r'_dt_([0-9.e+-]+?)(?:_|$)', name)
-    scheme = re.search(r'_integrator_([a-z0-9]+)', name)
-    tau = re.search(r'_supg_tau_([a-z]+)', name)  # dt_study_fixed.json also sweeps fluid.supg_tau
     base = name.split('_')[0]
     if not dt or c.get('status') != 'complete':
         continue
-    label = (scheme.group(1) if scheme else 'euler') + (', supg_tau ' + tau.group(1) if tau else '')
+    # The scheme as the case ran it (its resolved configuration), swept or set in the base.
+    config = json.load(open(os.path.join(study_dir, c['directory'], 'case.json')))['config']
+    label = '%s, supg_tau %s' % (config['time']['integrator'], config['fluid']['supg_tau'])
     runs.setdefault((label, base), {})[float(dt.group(1))] = c['quantities']
 
 worst = {}
