@@ -5,13 +5,15 @@
 // constant relaxation. Each FSI variant with the bordered solve and the monolithic one (the
 // default: the augmented LU, refactorised in every step in which the leaflet moved).
 // Usage: fsi_step [n=32] [interval=10] [all|bordered|monolithic|both] [cycle|opening|short] [r=1]
-//                 [euler|bdf2]
+//                 [euler|bdf2] [need=0]
 // (refactorisation interval of the linear solver; "all" adds constant relaxation,
 // bordered/monolithic run only that solve; "cycle" times steps 1..800, the whole first cycle with
 // its rest phases on the stops; "short" times steps 21..60 of the opening, for the fine meshes;
 // r > 1: the Gmsh channel with cells h / r in the leaflet's sweep; the time scheme of fluid and
 // leaflet: euler = the engine's default (Euler, the transient SUPG τ), bdf2 = a protocol's (BDF2,
-// the steady τ))
+// the steady τ); need > 0: the bordered FSI steps refactorise by need,
+// LinearSolverParams::refactorise_above_iterations = need, with `interval` the most steps on one
+// factorisation (the fluid-only rows keep the step schedule))
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -32,6 +34,7 @@ namespace {
 
 int first_step = 21, last_step = 220;  // the opening phase; "cycle": 1..800, the whole first cycle
 TimeScheme time_scheme = TimeScheme::euler;
+int refactorise_above_iterations = 0;
 
 struct Timing {
   double mean_ms = 0, mean_iterations = 0;
@@ -46,6 +49,7 @@ Timing run(const Mesh& mesh, int interval, int kind, CouplingParams::Acceleratio
   bc.inlet_pressure = PaperPulse{};
   FluidParams fp;
   fp.linear_solver.refactorisation_interval = interval;
+  fp.linear_solver.refactorise_above_iterations = refactorise_above_iterations;
   fp.time_scheme = time_scheme;
   fp.supg_time_scale = time_scheme == TimeScheme::euler;
   FluidSolver fluid(mesh, fp, channel_boundaries(bc));
@@ -117,10 +121,15 @@ int main(int argc, char** argv) {
   if (argc > 4 && std::string(argv[4]) == "cycle") first_step = 1, last_step = 800;
   if (argc > 4 && std::string(argv[4]) == "short") last_step = 60;
   if (argc > 6 && std::string(argv[6]) == "bdf2") time_scheme = TimeScheme::bdf2;
-  std::printf("h = 1/%d%s (%d vertices), refactorisation interval %d, steps %d..%d, %s, mean per step\n", n,
+  if (argc > 7) refactorise_above_iterations = std::atoi(argv[7]);
+  std::printf("h = 1/%d%s (%d vertices), refactorisation interval %d%s, steps %d..%d, %s, mean per step\n", n,
               r > 1.0 ? (", Gmsh, cells h/" + std::to_string(r) + " in the sweep").c_str() : "", mesh.num_vertices(),
-              interval, first_step, last_step,
-              time_scheme == TimeScheme::bdf2 ? "BDF2, steady SUPG tau" : "Euler, transient SUPG tau");
+              interval,
+              refactorise_above_iterations > 0
+                  ? (" (bordered: the most, refactorised by need above " + std::to_string(refactorise_above_iterations) +
+                     " GMRES iterations per solve)").c_str()
+                  : "",
+              first_step, last_step, time_scheme == TimeScheme::bdf2 ? "BDF2, steady SUPG tau" : "Euler, transient SUPG tau");
   std::printf("| variant | step [ms] | / fluid-only | coupling iterations (mean, max) | solves per step | GMRES per solve | factorisations | sparse column solves per step |\n|---|---|---|---|---|---|---|---|\n");
   const Timing fluid = run(mesh, interval, 0, CouplingParams::Acceleration::aitken, 0);
   const Timing direct = run(mesh, 1, 0, CouplingParams::Acceleration::aitken, 0);

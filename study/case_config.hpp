@@ -39,6 +39,7 @@ struct FluidConfig {
   SupgTauKind supg_tau{};
   double pressure_stabilisation{};  // Brezzi–Pitkäranta alpha [1]
   int refactorisation_interval{};   // LU every k steps (1 = every step)
+  int refactorise_above_iterations{};  // 0: the schedule; n: LU when GMRES needs more than n per solve
   bool operator==(const FluidConfig&) const = default;
 };
 

@@ -56,6 +56,7 @@ engine::FluidParams fluid_of(const CaseConfig& c) {
   p.time_scheme = c.time.integrator == TimeIntegratorKind::bdf2 ? engine::TimeScheme::bdf2 : engine::TimeScheme::euler;
   p.pressure_stabilisation = c.fluid.pressure_stabilisation;
   p.linear_solver.refactorisation_interval = c.fluid.refactorisation_interval;
+  p.linear_solver.refactorise_above_iterations = c.fluid.refactorise_above_iterations;
   return p;
 }
 
@@ -105,7 +106,7 @@ engine::FsiParams coupling_of(const CaseConfig& c) {
 }
 
 // Engine parameter names that are not the protocol's: engine name -> protocol path.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 26> kRenamed{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 27> kRenamed{{
     {"mesh.length", "geometry.length"},
     {"mesh.height", "geometry.height"},
     {"mesh.wall_profile", "geometry.sinus_amplitude"},
@@ -117,6 +118,7 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 26> kRenamed
     {"mesh.leaflet_region.hinge", "valve.hinge_x"},
     {"mesh.leaflet_region.length", "valve.length"},
     {"linear_solver.refactorisation_interval", "fluid.refactorisation_interval"},
+    {"linear_solver.refactorise_above_iterations", "fluid.refactorise_above_iterations"},
     {"pulse.t1", "inlet.t1"},
     {"pulse.t2", "inlet.t2"},
     {"pulse.t3", "inlet.t3"},

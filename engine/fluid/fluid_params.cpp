@@ -16,6 +16,8 @@ void validate(const FluidParams& params, const std::vector<BoundarySpec>& bounda
   const auto& ls = params.linear_solver;
   require(ls.refactorisation_interval >= 1, "linear_solver.refactorisation_interval", ls.refactorisation_interval,
           "must be at least 1");
+  require(ls.refactorise_above_iterations >= 0, "linear_solver.refactorise_above_iterations",
+          ls.refactorise_above_iterations, "must be non-negative (0: off)");
   require(ls.krylov_tolerance > 0.0 && ls.krylov_tolerance < 1.0, "linear_solver.krylov_tolerance",
           ls.krylov_tolerance, "must lie in (0, 1)");
   require(ls.max_krylov_iterations >= 1, "linear_solver.max_krylov_iterations", ls.max_krylov_iterations,

@@ -284,18 +284,42 @@ void FsiSolver::restore_checkpoint_data(std::span<const double> fluid, std::span
 void FsiSolver::request_refactorisation() {
   fluid_.request_refactorisation();
   constrained_.request_refactorisation();
+  steps_on_factorisation_ = 0;
+  last_iterations_per_solve_ = 0;
+}
+
+Refactorise FsiSolver::scheduled_refactorisation() const {
+  const LinearSolverParams& ls = fluid_.params().linear_solver;
+  if (params_.augmented_solve == AugmentedSolve::bordered && ls.refactorise_above_iterations > 0) {
+    const bool aged = steps_on_factorisation_ >= ls.refactorisation_interval;
+    const bool needed = last_iterations_per_solve_ > ls.refactorise_above_iterations;
+    return aged || needed ? Refactorise::always : Refactorise::if_needed;
+  }
+  const bool on_motion = params_.augmented_solve == AugmentedSolve::monolithic && params_.refactorise_every_step;
+  return fluid_.refactorises_at(fluid_.steps_taken() + 1) ? Refactorise::always
+         : on_motion                                      ? Refactorise::if_moved
+                                                          : Refactorise::if_needed;
+}
+
+void FsiSolver::note_solver_use(const ConstrainedSolverCounts& before) {
+  const ConstrainedSolverCounts& now = constrained_.counts();
+  // A factorisation during the step (scheduled, the first, or a GMRES fallback) starts the count.
+  steps_on_factorisation_ = now.factorisations != factorisations_seen_ ? 1 : steps_on_factorisation_ + 1;
+  factorisations_seen_ = now.factorisations;
+  const long solves = now.krylov_solves - before.krylov_solves;
+  last_iterations_per_solve_ =
+      solves > 0 ? static_cast<double>(now.krylov_iterations - before.krylov_iterations) / static_cast<double>(solves) : 0.0;
 }
 
 const FsiStepReport& FsiSolver::step(double t_new, double dt) {
-  const bool on_motion = params_.augmented_solve == AugmentedSolve::monolithic && params_.refactorise_every_step;
-  const Refactorise refactorise = fluid_.refactorises_at(fluid_.steps_taken() + 1) ? Refactorise::always
-                                  : on_motion                                       ? Refactorise::if_moved
-                                                                                    : Refactorise::if_needed;
+  const Refactorise refactorise = scheduled_refactorisation();
+  const ConstrainedSolverCounts before = constrained_.counts();
   fluid_.assemble(t_new, dt);
   if (params_.scheme == CouplingScheme::implicit && structure_.responds_to_load())
     step_implicit(t_new, dt, refactorise);
   else
     step_geometry_explicit(t_new, dt, refactorise);
+  note_solver_use(before);
   return report_;
 }
 

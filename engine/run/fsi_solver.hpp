@@ -118,6 +118,15 @@ class FsiSolver {
   Eigen::VectorXd previous_velocities_;  // ω^{n-1}, for the explicit extrapolation
   FsiStepReport report_;
   double placement_seconds_ = 0;
+  // The refactorisation by need (LinearSolverParams::refactorise_above_iterations): the steps
+  // solved on the current factorisation, the previous step's GMRES iterations per solve, and
+  // the counts they are measured against. request_refactorisation clears them, so that a run
+  // restarted from a checkpoint follows the same schedule.
+  long steps_on_factorisation_ = 0;
+  double last_iterations_per_solve_ = 0;
+  long factorisations_seen_ = 0;
+  Refactorise scheduled_refactorisation() const;
+  void note_solver_use(const ConstrainedSolverCounts& before);
 };
 
 }  // namespace engine

@@ -300,6 +300,18 @@ TEST(CheckpointRestart, ValveWithTheBdf2FluidRestartsBitIdentically) {
   });
 }
 
+// Refactorisation by need (fluid.refactorise_above_iterations): the age of the factorisation and
+// the previous step's GMRES count decide, and both restart from the checkpoint's refresh in the
+// run that goes on and in the restarted one.
+TEST(CheckpointRestart, ValveRefactorisedByNeedRestartsBitIdentically) {
+  expect_exact_restart("valve_by_need", [](CaseInput& in) {
+    in.coupling.augmented_solve = AugmentedSolve::bordered;
+    in.coupling.scheme = CouplingScheme::geometry_explicit;
+    in.fluid.linear_solver.refactorisation_interval = 40;
+    in.fluid.linear_solver.refactorise_above_iterations = 6;
+  });
+}
+
 // ---------------------------------------------------------------- the tube without valve
 
 // Objects built by hand, for the checkpoint functions tested below the entry point.

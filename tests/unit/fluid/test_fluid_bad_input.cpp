@@ -57,6 +57,10 @@ TEST(FluidBadInput, NonPositiveDensityOrViscosityIsRejectedByName) {
   fluid.linear_solver.refactorisation_interval = 0;
   expect_error<InvalidInput>([&] { FluidSolver(mesh, fluid, paper_boundaries()); },
                              {"linear_solver.refactorisation_interval"});
+  fluid = FluidParams{};
+  fluid.linear_solver.refactorise_above_iterations = -1;
+  expect_error<InvalidInput>([&] { FluidSolver(mesh, fluid, paper_boundaries()); },
+                             {"linear_solver.refactorise_above_iterations", "-1"});
 }
 
 TEST(FluidBadInput, NonPositiveTimeStepIsRejected) {
