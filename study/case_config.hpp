@@ -113,6 +113,7 @@ struct TimeConfig {
   double t_end{};  // [s]: derived (cycles t4) for a pulse, given for a constant inlet
   double periodicity{};  // stop when two consecutive cycles' indices agree this closely (0: off)
   int min_cycles{};      // cycles run before the periodicity is checked
+  int average_cycles{};  // the indices are the mean of the last this many cycles' (1: the last's)
   bool operator==(const TimeConfig&) const = default;
 };
 

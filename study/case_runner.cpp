@@ -115,14 +115,16 @@ class Watch final : public engine::Observer {
   contract::PhaseSeconds phases_;  // summed over the steps of this process
 };
 
-// The steps of the last cycle: from t_end - T (inclusive) to the end (steady: both records);
-// with a periodicity stop, of every cycle that can be compared: from cycle min_cycles - 1 on.
+// The steps of the cycles the indices average: from t_end - average_cycles T (inclusive) to the
+// end (steady: both records); with a periodicity stop, of every cycle that can be compared or
+// averaged: from cycle min_cycles - max(2, average_cycles) + 1 on.
 long first_recorded_step(const CaseConfig& config) {
   if (config.time.mode == TimeMode::steady) return 0;
   const long steps = std::lround(config.time.t_end / config.time.dt);
   const long period_steps = std::lround(inlet_period(config) / config.time.dt);
-  if (config.time.periodicity > 0) return std::max(1L, (config.time.min_cycles - 2) * period_steps);
-  return std::max(1L, steps - period_steps);
+  const long averaged = config.time.average_cycles;
+  if (config.time.periodicity > 0) return std::max(1L, (config.time.min_cycles - std::max(2L, averaged)) * period_steps);
+  return std::max(1L, steps - averaged * period_steps);
 }
 
 // Runs the case's computation into its folder; returns the steps done.
@@ -266,11 +268,14 @@ CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress) {
     const CaseConfig& config = job.spec.config;
     const double t_end = contract::column(series, &contract::StepRecord::t).back();
     json indices = compute_indices(config, plan_sections(config), sections, series, t_end);
+    const int average = config.time.average_cycles;
+    const auto cycles = last_cycles_indices(config, plan_sections(config), sections, series, t_end,
+                                            std::max(average, config.time.periodicity > 0 ? 4 : 1));
+    int averaged = average;
     if (config.time.periodicity > 0) {
-      // The same assessment as the stop's (CycleWatch): a period of two cycles takes their mean.
-      const auto cycles = last_cycles_indices(config, plan_sections(config), sections, series, t_end, 4);
+      // The same assessment as the stop's (CycleWatch); a period of two cycles takes their mean.
       const CyclePeriod period = assess_period(cycles, config.time.periodicity);
-      if (period.cycles == 2) indices = mean_over_two_cycles(cycles[cycles.size() - 2], indices);
+      if (period.cycles == 2) averaged = std::max(averaged, 2);
       json& quality = indices["quality"];
       quality["cycle_change"] = std::isfinite(period.change_one_apart) ? json(period.change_one_apart) : json(nullptr);
       quality["cycle_change_two_apart"] =
@@ -278,6 +283,17 @@ CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress) {
       quality["period_cycles"] = period.cycles > 0 ? json(period.cycles) : json(nullptr);
       quality["periodic"] = period.cycles > 0;
     }
+    if (averaged > 1) {
+      if (static_cast<int>(cycles.size()) < averaged)
+        throw std::runtime_error("the indices average " + std::to_string(averaged) + " cycles (time.average_cycles = " +
+                                 std::to_string(average) + ") but only the last " + std::to_string(cycles.size()) +
+                                 " have an ejection");
+      const json quality = indices["quality"];  // the stop's assessment, kept over the mean
+      indices = mean_over_cycles(std::span(cycles).last(static_cast<std::size_t>(averaged)));
+      for (const char* key : {"cycle_change", "cycle_change_two_apart", "period_cycles", "periodic"})
+        if (quality.contains(key)) indices["quality"][key] = quality[key];
+    }
+    indices["quality"]["averaged_cycles"] = averaged;
     indices["case"] = job.spec.name;
     indices["grade"] = job.spec.grade ? json(*job.spec.grade) : json(nullptr);
     write_json_atomically(job.folder / "indices.json", indices);

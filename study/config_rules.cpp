@@ -97,6 +97,8 @@ void time_rules(const Resolver& r, CaseConfig& c) {
   const json* t_end = r.find("time", "t_end");
   if (t.periodicity > 0 && (t.mode == TimeMode::steady || !periodic(c.inlet.kind)))
     r.fail("time", "periodicity", t.periodicity, "must be 0 unless the run is transient with a periodic inlet");
+  if (t.average_cycles > 1 && (t.mode == TimeMode::steady || !periodic(c.inlet.kind)))
+    r.fail("time", "average_cycles", t.average_cycles, "must be 1 unless the run is transient with a periodic inlet");
   if (t.mode == TimeMode::steady) {
     if (c.fluid.convection) r.fail("fluid", "convection", true, "must be false for time.mode \"steady\" (a Stokes solve)");
     if (c.valve.mode != ValveMode::fixed && c.valve.mode != ValveMode::none)
@@ -108,6 +110,11 @@ void time_rules(const Resolver& r, CaseConfig& c) {
   } else if (periodic(c.inlet.kind)) {
     if (t.periodicity > 0 && t.min_cycles > t.cycles)
       r.fail("time", "min_cycles", t.min_cycles, "must be at most time.cycles (" + std::to_string(t.cycles) + ")");
+    if (t.average_cycles > t.cycles)
+      r.fail("time", "average_cycles", t.average_cycles, "must be at most time.cycles (" + std::to_string(t.cycles) + ")");
+    else if (t.periodicity > 0 && t.average_cycles > t.min_cycles)
+      r.fail("time", "average_cycles", t.average_cycles,
+             "must be at most time.min_cycles (" + std::to_string(t.min_cycles) + ") with a periodicity stop");
     const double derived = t.cycles * c.inlet.t4;
     if (t_end && std::abs(t_end->get<double>() - derived) > 1e-9 * derived)
       r.fail("time", "t_end", *t_end,

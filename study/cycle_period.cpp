@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "study/case_indices.hpp"
+#include "study/protocol.hpp"
 #include "study/to_engine.hpp"
 
 namespace study {
@@ -59,28 +60,47 @@ std::vector<json> last_cycles_indices(const CaseConfig& config, const SectionPla
   return cycles;
 }
 
-json mean_over_two_cycles(const json& previous, const json& last) {
+json mean_over_cycles(std::span<const json> cycles) {
+  if (cycles.size() < 2) throw std::invalid_argument("mean_over_cycles: fewer than two cycles");
+  const json& last = cycles.back();
+  const double count = static_cast<double>(cycles.size());
+  const auto mean_of = [&](auto&& field_of) {
+    double sum = 0;
+    for (const json& c : cycles) sum += as_number(field_of(c));
+    return number(sum / count);  // NaN (null) when any cycle's is null
+  };
   json mean = last;
-  const auto average = [](const json& a, const json& b) { return number(0.5 * (as_number(a) + as_number(b))); };
   for (auto& [key, entry] : mean.at("quantities").items()) {
-    const json& before = previous.at("quantities").at(key);
     for (const char* field : {"value", "clinical", "minus", "plus"})
-      if (entry.contains(field) && !entry[field].is_null()) entry[field] = average(before.at(field), entry[field]);
-    entry["cycles"] = json::array({before.at("value"), last.at("quantities").at(key).at("value")});
+      if (entry.contains(field) && !entry[field].is_null())
+        entry[field] = mean_of([&](const json& c) -> const json& { return c.at("quantities").at(key).at(field); });
+    json values = json::array();
+    for (const json& c : cycles) values.push_back(c.at("quantities").at(key).at("value"));
+    entry["cycles"] = values;
   }
   for (const char* group : {"dimensionless", "energy_cycle"})
-    for (auto& [key, v] : mean.at(group).items()) v = average(previous.at(group).at(key), v);
+    for (auto& [key, v] : mean.at(group).items())
+      v = mean_of([&](const json& c) -> const json& { return c.at(group).at(key); });
   mean["severity"] = severity_of(mean.at("quantities"), mean.at("areas").at("ventricle").get<double>());
-  mean["last_cycle"]["begin"] = previous.at("last_cycle").at("begin");
+  mean["last_cycle"]["begin"] = cycles.front().at("last_cycle").at("begin");
   json& quality = mean.at("quality");
-  const json& earlier = previous.at("quality");
-  for (const char* key : {"leakage_max", "energy_residual_max", "coupling_iterations_max", "multiplier_condition_max"})
-    quality[key] = number(larger(as_number(earlier.at(key)), as_number(quality.at(key))));
-  quality["coupling_iterations_mean"] = average(earlier.at("coupling_iterations_mean"), quality.at("coupling_iterations_mean"));
-  if (!earlier.at("aorta_plateau").at("ok").get<bool>()) quality["aorta_plateau"] = earlier.at("aorta_plateau");
+  for (const char* key : {"leakage_max", "energy_residual_max", "coupling_iterations_max", "multiplier_condition_max"}) {
+    double worst = nan;
+    for (const json& c : cycles) worst = larger(worst, as_number(c.at("quality").at(key)));
+    quality[key] = number(worst);
+  }
+  quality["coupling_iterations_mean"] = mean_of([](const json& c) -> const json& { return c.at("quality").at("coupling_iterations_mean"); });
+  for (const json& c : cycles)
+    if (!c.at("quality").at("aorta_plateau").at("ok").get<bool>()) {
+      quality["aorta_plateau"] = c.at("quality").at("aorta_plateau");
+      break;
+    }
   json warnings = json::array();
-  for (const json& w : earlier.at("warnings")) warnings.push_back("cycle before the last: " + w.get<std::string>());
-  for (const json& w : quality.at("warnings")) warnings.push_back(w);
+  for (std::size_t k = 0; k + 1 < cycles.size(); ++k) {
+    const std::string when = "the cycle ending at t = " + detail::format_number(cycles[k].at("last_cycle").at("end").get<double>()) + " s: ";
+    for (const json& w : cycles[k].at("quality").at("warnings")) warnings.push_back(when + w.get<std::string>());
+  }
+  for (const json& w : last.at("quality").at("warnings")) warnings.push_back(w);
   quality["warnings"] = warnings;
   return mean;
 }

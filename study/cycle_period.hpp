@@ -3,7 +3,8 @@
 // indices over that period. A response can settle on a period of two inlet cycles (a subharmonic:
 // the default study's 20 deg case, docs/performance.md "The default study"): its cycles alternate,
 // so no cycle agrees with the one before, but each agrees with the one two before. One cycle's
-// indices do not represent such a response; the mean of its two cycles' does.
+// indices do not represent such a response; the mean of its two cycles' does (and of more, for a
+// response that drifts from pair to pair: time.average_cycles).
 #include <limits>
 #include <span>
 #include <vector>
@@ -34,11 +35,12 @@ std::vector<nlohmann::json> last_cycles_indices(const CaseConfig& config, const 
                                                 const contract::CsvTable& sections, const contract::CsvTable& series,
                                                 double t_end, int count);
 
-// The indices over a period of two cycles: every number of quantities (value, clinical, minus,
-// plus), dimensionless and energy_cycle is the mean of the two cycles' (null if either is), each
-// quantity lists both cycles' values under "cycles"; severity is reclassified from the means;
-// last_cycle spans both cycles; quality takes the worse of the two (the larger maximum, both
-// plateau checks, both warning lists); sections, ejection and peak_flow_time are the last cycle's.
-nlohmann::json mean_over_two_cycles(const nlohmann::json& previous, const nlohmann::json& last);
+// The indices over several consecutive cycles (oldest first, at least two): every number of
+// quantities (value, clinical, minus, plus), dimensionless and energy_cycle is the mean of the
+// cycles' (null if any is), each quantity lists the cycles' values under "cycles"; severity is
+// reclassified from the means; last_cycle spans them all; quality takes the worst (the largest
+// maxima, a failed plateau check, every warning, an earlier cycle's named by its end time);
+// sections, ejection and peak_flow_time are the last cycle's.
+nlohmann::json mean_over_cycles(std::span<const nlohmann::json> cycles);
 
 }  // namespace study

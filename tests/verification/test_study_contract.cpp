@@ -278,6 +278,36 @@ TEST(StudyLimits, AWallTimeLimitFailsTheCaseWithItsReason) {
   EXPECT_EQ(status.at("reason"), outcome.reason);
 }
 
+// time.average_cycles: the case's indices are the mean of its last cycles' (study/cycle_period.hpp),
+// here of cycles 2 and 3 of the short pulse, computed from the case's files one cycle at a time.
+TEST(StudyPeriodicity, AveragedCyclesGiveTheMeanOfTheirIndices) {
+  json protocol = short_pulse_protocol();
+  protocol["cases"] = json::array({protocol["cases"][1]});
+  protocol["cases"][0]["time"] = {{"cycles", 3}, {"average_cycles", 2}};
+  protocol.erase("checks");
+  const Protocol p = parse_protocol(protocol, "averaged");
+  const CaseSpec& spec = p.cases[0];
+  const fs::path folder = fresh_folder("averaged");
+  const CaseOutcome outcome = run_case({spec, folder});
+  ASSERT_TRUE(outcome.complete) << outcome.reason;
+  const json indices = read_json_file(folder / "indices.json");
+  const contract::CsvTable sections = contract::read_csv(folder / "sections.csv");
+  const contract::CsvTable series = contract::read_csv(folder / "series.csv");
+  const SectionPlan plan = plan_sections(spec.config);
+  const json second = compute_indices(spec.config, plan, sections, series, 0.2);
+  const json third = compute_indices(spec.config, plan, sections, series, 0.3);
+  EXPECT_EQ(indices.at("quality").at("averaged_cycles"), 2);
+  EXPECT_NEAR(indices.at("last_cycle").at("begin").get<double>(), 0.1, 1e-9);
+  for (const std::string& key : periodicity_quantities()) {
+    SCOPED_TRACE(key);
+    const double a = second.at("quantities").at(key).at("value").get<double>();
+    const double b = third.at("quantities").at(key).at("value").get<double>();
+    EXPECT_NEAR(indices.at("quantities").at(key).at("value").get<double>(), 0.5 * (a + b), 1e-12 * std::abs(a + b));
+    EXPECT_EQ(indices.at("quantities").at(key).at("cycles"), json::array({a, b}));
+  }
+  fs::remove_all(folder);
+}
+
 // time.periodicity: the run ends at the first cycle k >= min_cycles whose compared indices differ
 // from cycle k - 1's by at most the tolerance, or after time.cycles. Checked on the files: every
 // earlier cycle j (min_cycles <= j < k) changed by more than the tolerance, cycle k by at most it

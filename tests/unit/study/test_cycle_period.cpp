@@ -1,7 +1,7 @@
 // The period of a response in inlet cycles (study/cycle_period.hpp), on indices.json objects built
 // here: a steady response has period 1, an alternating one period 2 (each cycle agrees with the
 // one two before, never with the one before), a drifting one neither, even when one pair two
-// apart agrees by chance; the indices over two cycles are their means, reclassified.
+// apart agrees by chance; the indices over two cycles (or more) are their means, reclassified.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -86,7 +86,7 @@ TEST(CyclePeriod, TheIndicesOverTwoCyclesAreTheirMeans) {
   json previous = cycle_indices(6.0, 3.2), last = cycle_indices(4.0, 4.0);
   previous["quantities"]["dvi"]["value"] = nullptr;
   previous["quality"]["aorta_plateau"] = {{"ok", false}, {"message", "A sits before the plateau"}};
-  const json mean = mean_over_two_cycles(previous, last);
+  const json mean = mean_over_cycles(std::vector<json>{previous, last});
   const json& el = mean["quantities"]["el_true"];
   EXPECT_DOUBLE_EQ(el["value"].get<double>(), 5.0);
   EXPECT_DOUBLE_EQ(el["clinical"].get<double>(), 10.0);
@@ -103,5 +103,18 @@ TEST(CyclePeriod, TheIndicesOverTwoCyclesAreTheirMeans) {
   EXPECT_DOUBLE_EQ(mean["last_cycle"]["end"].get<double>(), 4.8);
   EXPECT_DOUBLE_EQ(mean["quality"]["leakage_max"].get<double>(), 6.0) << "the worse of the two";
   EXPECT_FALSE(mean["quality"]["aorta_plateau"]["ok"].get<bool>());
-  EXPECT_EQ(mean["quality"]["warnings"], json::array({"cycle before the last: w6", "w4"}));
+  EXPECT_EQ(mean["quality"]["warnings"], json::array({"the cycle ending at t = 4 s: w6", "w4"}));
+}
+
+// Over three cycles (time.average_cycles 3): the means of three, every cycle's value listed.
+TEST(CyclePeriod, TheIndicesOverThreeCyclesAreTheirMeans) {
+  const std::vector<json> cycles = cycles_of({3.0, 6.0, 9.0});
+  const json mean = mean_over_cycles(cycles);
+  EXPECT_DOUBLE_EQ(mean["quantities"]["forward_volume"]["value"].get<double>(), 6.0);
+  EXPECT_EQ(mean["quantities"]["forward_volume"]["cycles"], json::array({3.0, 6.0, 9.0}));
+  EXPECT_DOUBLE_EQ(mean["energy_cycle"]["viscous"].get<double>(), 60.0);
+  EXPECT_DOUBLE_EQ(mean["last_cycle"]["begin"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(mean["quality"]["leakage_max"].get<double>(), 9.0);
+  EXPECT_EQ(mean["quality"]["warnings"].size(), 3u);
+  EXPECT_THROW(mean_over_cycles(std::span(cycles).first(1)), std::invalid_argument);
 }

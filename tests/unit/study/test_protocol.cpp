@@ -165,7 +165,7 @@ TEST(ShippedProtocol, TheSweepsRankTheGradesWithinEachSliceOfFlowAndAorta) {
 
 TEST(ShippedProtocol, RoundTripOfEveryCase) {
   int n = 0;
-  for (const char* file : {"stenosis_grades.json", "ci_quick.json", "fixed_leaflet_stokes.json", "ci_sweep.json",
+  for (const char* file : {"stenosis_grades.json", "stenosis_grades_periodic.json", "ci_quick.json", "fixed_leaflet_stokes.json", "ci_sweep.json",
                            "validation_sweep.json", "fixed_leaflet_refined.json", "fixed_leaflet_refined_ladder.json"}) {
     for (const auto& c : study::read_protocol(kProtocols / file).cases) {
       EXPECT_EQ(c.resolved, study::to_json(c.config)) << c.name;
@@ -176,15 +176,15 @@ TEST(ShippedProtocol, RoundTripOfEveryCase) {
       ++n;
     }
   }
-  EXPECT_EQ(n, 11 + 6 + 2 * 72 + 12 + 12);  // the validation sweep's 72 cases have their companions
+  EXPECT_EQ(n, 11 + 3 + 6 + 2 * 72 + 12 + 12);  // the validation sweep's 72 cases have their companions
 }
 
 // ---- resolution, merge, sweep ------------------------------------------------------------------
 
 TEST(Resolve, EveryKeyPresent) {
   const json j = study::to_json(study::default_config());
-  const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 6},     {"fluid", 7},   {"inlet", 12},
-                                                       {"valve", 11},   {"coupling", 7}, {"surface", 2}, {"time", 7},
+  const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 6},     {"fluid", 8},   {"inlet", 12},
+                                                       {"valve", 11},   {"coupling", 7}, {"surface", 2}, {"time", 8},
                                                        {"sections", 5}, {"output", 2},   {"limits", 2},
                                                        {"uncertainty", 3}, {"reference", 2}};
   EXPECT_EQ(j.size(), 13u);
@@ -792,6 +792,13 @@ TEST(ProtocolErrors, AortaFlowInletAndPeriodicity) {
                "cases[0].time.min_cycles = 6: must be at most time.cycles (5)");
   EXPECT_ERROR(one_case({{"inlet", {{"kind", "constant"}}}, {"time", {{"t_end", 1.0}, {"periodicity", 0.01}}}}),
                "cases[0].time.periodicity = 0.01: must be 0 unless the run is transient with a periodic inlet");
+  EXPECT_ERROR(one_case({{"time", {{"average_cycles", 6}}}}),
+               "cases[0].time.average_cycles = 6: must be at most time.cycles (5)");
+  EXPECT_ERROR(one_case({{"time", {{"periodicity", 0.01}, {"min_cycles", 2}, {"average_cycles", 3}}}}),
+               "cases[0].time.average_cycles = 3: must be at most time.min_cycles (2) with a periodicity stop");
+  EXPECT_ERROR(one_case({{"inlet", {{"kind", "constant"}}}, {"time", {{"t_end", 1.0}, {"average_cycles", 2}}}}),
+               "cases[0].time.average_cycles = 2: must be 1 unless the run is transient with a periodic inlet");
+  EXPECT_EQ(error_of(one_case({{"time", {{"average_cycles", 5}}}})), "");
 }
 
 // coupling.augmented_solve reaches the engine: the bordered solve by default, the monolithic LU
