@@ -2,7 +2,8 @@
 // (docs/protocols.md) concurrently and writes the results (docs/results.md), the summary with
 // the ranking guard, and the HTML report; `study report DIR` rebuilds summary and report of an
 // existing study folder without running anything; `study schema` prints the protocol's JSON Schema
-// (for editors), `study schema --markdown` the key tables of docs/protocols.md.
+// (for editors), `study schema --markdown` the key tables of docs/protocols.md; `study cycles
+// CASE_FOLDER` prints the indices of every recorded cycle of a case as CSV.
 // Exit codes: 0 success, 1 a case failed, 2 invalid input or usage, or an output folder that cannot be
 // used (read-only, or held by another study): nothing was run; 3 a broken ranking,
 // 130 interrupted (finished cases are kept, the others resume on a rerun).
@@ -16,6 +17,7 @@
 
 #include "engine/common/errors.hpp"
 #include "study/case_runner.hpp"
+#include "study/cycle_table.hpp"
 #include "study/protocol.hpp"
 #include "study/schema.hpp"
 #include "study/mpi_run.hpp"
@@ -62,6 +64,11 @@ int main(int argc, char** argv) {
   report->add_option("folder", report_dir, "study folder (holds protocol.json and summary.json)")
       ->required()
       ->check(CLI::ExistingDirectory);
+  CLI::App* cycles = app.add_subcommand("cycles", "print the indices of every recorded cycle of a case (CSV)");
+  std::filesystem::path case_dir;
+  cycles->add_option("case_folder", case_dir, "a case's folder (holds case.json, sections.csv, series.csv)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   CLI::App* schema = app.add_subcommand("schema", "print the protocol's JSON Schema (draft 2020-12), for editors");
   bool markdown = false;
   schema->add_flag("--markdown", markdown, "print the key tables of docs/protocols.md instead");
@@ -73,8 +80,13 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (!driver && (report->parsed() || schema->parsed())) return 0;  // one rank writes
+    if (!driver && (report->parsed() || schema->parsed() || cycles->parsed())) return 0;  // one rank writes
     if (report->parsed()) return study::rebuild_report(report_dir, quiet);
+    if (cycles->parsed()) {
+      const std::string text = study::cycle_table_csv(case_dir);
+      std::fwrite(text.data(), 1, text.size(), stdout);
+      return 0;
+    }
     if (schema->parsed()) {
       const std::string text = markdown ? study::markdown_key_tables() : study::protocol_json_schema().dump(2) + "\n";
       std::fwrite(text.data(), 1, text.size(), stdout);

@@ -18,6 +18,7 @@
 #include "contract/quantities.hpp"
 #include "study/case_indices.hpp"
 #include "study/case_runner.hpp"
+#include "study/cycle_table.hpp"
 #include "study/json_io.hpp"
 #include "study/protocol.hpp"
 #include "study/section_plan.hpp"
@@ -305,6 +306,18 @@ TEST(StudyPeriodicity, AveragedCyclesGiveTheMeanOfTheirIndices) {
     EXPECT_NEAR(indices.at("quantities").at(key).at("value").get<double>(), 0.5 * (a + b), 1e-12 * std::abs(a + b));
     EXPECT_EQ(indices.at("quantities").at(key).at("cycles"), json::array({a, b}));
   }
+  // `study cycles`: one row per recorded cycle (2 and 3: the first is not recorded), the same values.
+  std::istringstream table(cycle_table_csv(folder));
+  std::string header, row;
+  std::getline(table, header);
+  EXPECT_EQ(header.rfind("cycle,t_end [s],el_true,", 0), 0u) << header;
+  std::vector<std::string> rows;
+  while (std::getline(table, row)) rows.push_back(row);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].rfind("2,0.2", 0), 0u) << rows[0];
+  const double el_true_2 = std::stod(rows[0].substr(rows[0].find(',', rows[0].find(',') + 1) + 1));
+  EXPECT_DOUBLE_EQ(el_true_2, second.at("quantities").at("el_true").at("value").get<double>());
+  EXPECT_THROW(cycle_table_csv(folder / "nothing"), std::runtime_error);
   fs::remove_all(folder);
 }
 
