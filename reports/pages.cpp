@@ -196,7 +196,11 @@ std::string quality_rows(const std::vector<const CaseData*>& cases, bool link) {
     h += "<td class=\"num\">" + html_number(num_of(q, "periodicity"));
     if (std::isfinite(num_of(q, "periodicity_two_apart")))
       h += "<br><small>two apart: " + html_number(num_of(q, "periodicity_two_apart")) + "</small>";
-    if (num_of(q, "period_cycles") == 2) h += "<br><strong>period of 2 cycles: indices are their mean</strong>";
+    if (num_of(q, "period_cycles") == 2) h += "<br><strong>period of 2 cycles</strong>";
+    if (q.contains("periodic") && q["periodic"].is_boolean() && !q["periodic"].get<bool>())
+      h += "<br><strong>not periodic by time.cycles</strong>";
+    if (num_of(q, "averaged_cycles") > 1)
+      h += "<br><small>indices: the mean of " + html_number(num_of(q, "averaged_cycles")) + " cycles</small>";
     h += "</td>";
     if (q.contains("aorta_plateau") && q["aorta_plateau"].is_object()) {
       const bool ok = q["aorta_plateau"].value("ok", false);

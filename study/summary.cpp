@@ -218,7 +218,7 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
 void write_summary(const StudySummary& summary, const fs::path& output) {
   write_json_atomically(output / "summary.json", summary.json);
   static const char* const quality_keys[] = {"leakage_max", "energy_residual_max", "coupling_iterations_max",
-                                             "periodicity", "period_cycles"};
+                                             "periodicity", "period_cycles", "averaged_cycles"};
   contract::write_file_atomically(output / "summary.csv", [&](std::ostream& out) {
     out << "case,grade,status,runtime_s";
     for (const QuantityInfo& q : kQuantities) out << ',' << q.key;

@@ -118,7 +118,7 @@ TEST_F(StudyContract, SummaryCsvHasTheDocumentedColumns) {
   std::vector<std::string> expected{"case", "grade", "status", "runtime_s"};
   for (const contract::QuantityInfo& q : contract::kQuantities) expected.emplace_back(q.key);
   for (const char* k : {"severity_tpg", "severity_eoa", "severity_dvi", "severity_eoa_ratio", "leakage_max", "energy_residual_max", "coupling_iterations_max",
-                        "periodicity", "period_cycles", "reason"})
+                        "periodicity", "period_cycles", "averaged_cycles", "reason"})
     expected.emplace_back(k);
   EXPECT_EQ(header_of(output_ / "summary.csv"), expected);
   std::ifstream in(output_ / "summary.csv");

@@ -92,11 +92,14 @@ TEST(ShippedProtocol, StenosisGrades) {
     EXPECT_EQ(c.valve.mode, study::ValveMode::free);
     EXPECT_EQ(c.inlet.kind, study::InletKind::paper_pulse);
     EXPECT_EQ(c.time.mode, study::TimeMode::transient);
-    EXPECT_EQ(c.time.cycles, 5);
+    EXPECT_EQ(c.time.cycles, 8);  // the most: cycles until periodic within 2 %, the mean of the last two
+    EXPECT_DOUBLE_EQ(c.time.periodicity, 0.02);
+    EXPECT_EQ(c.time.average_cycles, 2);
     EXPECT_DOUBLE_EQ(c.time.dt, 1e-3);
-    EXPECT_DOUBLE_EQ(c.time.t_end, 4.0);
+    EXPECT_DOUBLE_EQ(c.time.t_end, 6.4);
     EXPECT_DOUBLE_EQ(c.mesh.h, 1.0 / 32.0);
-    EXPECT_EQ(c.output.snapshot_times, (std::vector<double>{2.67, 3.45, 3.85, 4.0}));
+    EXPECT_EQ(c.output.snapshot_times.front(), 2.67);  // the paper's Fig. 6
+    EXPECT_EQ(c.output.snapshot_times.back(), 6.4);
     EXPECT_DOUBLE_EQ(c.valve.hinge_y, 1.0);  // the sinus starts at the hinge: wall height 1 there
     EXPECT_EQ(c.geometry.sinus, i == 3);
   }
