@@ -70,7 +70,10 @@ json mean_over_cycles(std::span<const json> cycles) {
     return number(sum / count);  // NaN (null) when any cycle's is null
   };
   json mean = last;
-  for (auto& [key, entry] : mean.at("quantities").items()) {
+  // (Named copies of the keys: clang before 16 cannot capture a structured binding.)
+  for (auto item : mean.at("quantities").items()) {
+    const std::string key = item.key();
+    json& entry = item.value();
     for (const char* field : {"value", "clinical", "minus", "plus"})
       if (entry.contains(field) && !entry[field].is_null())
         entry[field] = mean_of([&](const json& c) -> const json& { return c.at("quantities").at(key).at(field); });
@@ -79,8 +82,10 @@ json mean_over_cycles(std::span<const json> cycles) {
     entry["cycles"] = values;
   }
   for (const char* group : {"dimensionless", "energy_cycle"})
-    for (auto& [key, v] : mean.at(group).items())
-      v = mean_of([&](const json& c) -> const json& { return c.at(group).at(key); });
+    for (auto item : mean.at(group).items()) {
+      const std::string key = item.key();
+      item.value() = mean_of([&](const json& c) -> const json& { return c.at(group).at(key); });
+    }
   mean["severity"] = severity_of(mean.at("quantities"), mean.at("areas").at("ventricle").get<double>());
   mean["last_cycle"]["begin"] = cycles.front().at("last_cycle").at("begin");
   json& quality = mean.at("quality");

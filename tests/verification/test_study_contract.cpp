@@ -87,6 +87,7 @@ class StudyContract : public ::testing::Test {
     options.quiet = true;
     exit_code_ = run_study(protocol_, "contract.json", options);
   }
+  static void TearDownTestSuite() { fs::remove_all(output_); }
   static inline fs::path output_;
   static inline Protocol protocol_;
   static inline int exit_code_ = -1;
@@ -260,6 +261,7 @@ TEST(StudyResume, AKilledCaseResumesFromItsCheckpointBitIdentically) {
   EXPECT_TRUE(resumed.resumed);
   for (const char* file : {"series.csv", "sections.csv", "axis.csv", "profiles.csv", "indices.json", "fields.pvd"})
     EXPECT_EQ(read_text(killed / file), read_text(reference / file)) << file;
+  if (!HasFailure()) fs::remove_all(reference), fs::remove_all(killed);
 }
 
 TEST(StudyLimits, AWallTimeLimitFailsTheCaseWithItsReason) {
@@ -277,6 +279,7 @@ TEST(StudyLimits, AWallTimeLimitFailsTheCaseWithItsReason) {
   const json status = read_json_file(folder / "status.json");
   EXPECT_EQ(status.at("status"), "failed");
   EXPECT_EQ(status.at("reason"), outcome.reason);
+  if (!HasFailure()) fs::remove_all(folder);
 }
 
 // time.average_cycles: the case's indices are the mean of its last cycles' (study/cycle_period.hpp),
