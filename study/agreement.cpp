@@ -5,6 +5,7 @@
 #include <set>
 
 #include "indices/agreement.hpp"
+#include "study/json_io.hpp"
 
 namespace study {
 
@@ -24,7 +25,6 @@ void flatten(const json& j, const std::string& prefix, std::map<std::string, jso
 
 json optional_number(const std::optional<double>& v) { return v && std::isfinite(*v) ? json(*v) : json(nullptr); }
 
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 // The statistics of one index over one set of cases.
 json statistics(const std::vector<const CaseValues*>& cases, const std::string& quantity, int sign, double tie) {

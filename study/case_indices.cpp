@@ -16,6 +16,7 @@
 #include "contract/quantities.hpp"
 #include "contract/records.hpp"
 #include "study/config_rules.hpp"
+#include "study/json_io.hpp"
 #include "study/section_recorder.hpp"
 #include "study/to_engine.hpp"
 
@@ -179,8 +180,6 @@ int nearest_candidate(const SectionPlan& plan, double x) {
   return best;
 }
 
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 }  // namespace
 
 double section_width(const CaseConfig& config, double x) {
@@ -190,10 +189,7 @@ double section_width(const CaseConfig& config, double x) {
 
 nlohmann::json severity_of(const nlohmann::json& quantities, double area_v) {
   using nlohmann::json;
-  const auto value = [&](const char* key, const char* field = "value") {
-    const json& v = quantities.at(key).at(field);
-    return v.is_number() ? v.get<double>() : nan;
-  };
+  const auto value = [&](const char* key, const char* field = "value") { return number_of(quantities.at(key).at(field)); };
   const double v_jet = indices::units::to_m_per_s(value("v_vc_peak"));
   const auto gradient_class = indices::classify_gradient(indices::units::to_mmHg(value("tpg_doppler_mean")), v_jet);
   json severity{{"tpg", {{"class", indices::to_string(gradient_class.grade)}, {"reason", gradient_class.reason}}}};
@@ -277,11 +273,11 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
     else if (info.clinical == "m/s") clinical = indices::units::to_m_per_s(v);
     else if (info.clinical == "cm^2" && std::isfinite(v))
       clinical = v / section_width(config, plan.x[plan.aorta]) * indices::units::nominal_aortic_area_cm2();
-    json entry{{"value", number(v)}, {"unit", std::string(info.unit)}, {"clinical", number(clinical)},
+    json entry{{"value", number_or_null(v)}, {"unit", std::string(info.unit)}, {"clinical", number_or_null(clinical)},
                {"clinical_unit", std::string(info.clinical)}, {"minus", nullptr}, {"plus", nullptr}};
     if (values.count(key) && key != "vc_x") {
-      entry["minus"] = number(minus.at(key));
-      entry["plus"] = number(plus.at(key));
+      entry["minus"] = number_or_null(minus.at(key));
+      entry["plus"] = number_or_null(plus.at(key));
     }
     quantities[key] = entry;
   }
@@ -289,15 +285,15 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
   const double area_v = section_width(config, plan.x[plan.ventricle]);
   const double dynamic = 0.5 * config.fluid.rho *
                          indices::ejection_mean(squared(w[base.doppler].peak_velocity), ejection);
-  json dimensionless{{"eoa_doppler_over_av", number(all["eoa_doppler"] / area_v)},
-                     {"eoa_gorlin_vc_over_av", number(all["eoa_gorlin_vc"] / area_v)},
-                     {"eoa_gorlin_net_over_av", number(all["eoa_gorlin_net"] / area_v)},
-                     {"eoa_true_jet_over_av", number(all["eoa_true_jet"] / area_v)},
-                     {"tpg_catheter_over_dynamic", number(all["tpg_catheter_mean"] / dynamic)},
-                     {"tpg_net_over_dynamic", number(all["tpg_net_mean"] / dynamic)},
-                     {"el_garcia_over_tpg_net", number(all["el_garcia"] / all["tpg_net_mean"])},
-                     {"el_true_over_tpg_net", number(all["el_true"] / all["tpg_net_mean"])},
-                     {"simplified_over_doppler", number(all["tpg_simplified_mean"] / all["tpg_doppler_mean"])}};
+  json dimensionless{{"eoa_doppler_over_av", number_or_null(all["eoa_doppler"] / area_v)},
+                     {"eoa_gorlin_vc_over_av", number_or_null(all["eoa_gorlin_vc"] / area_v)},
+                     {"eoa_gorlin_net_over_av", number_or_null(all["eoa_gorlin_net"] / area_v)},
+                     {"eoa_true_jet_over_av", number_or_null(all["eoa_true_jet"] / area_v)},
+                     {"tpg_catheter_over_dynamic", number_or_null(all["tpg_catheter_mean"] / dynamic)},
+                     {"tpg_net_over_dynamic", number_or_null(all["tpg_net_mean"] / dynamic)},
+                     {"el_garcia_over_tpg_net", number_or_null(all["el_garcia"] / all["tpg_net_mean"])},
+                     {"el_true_over_tpg_net", number_or_null(all["el_true"] / all["tpg_net_mean"])},
+                     {"simplified_over_doppler", number_or_null(all["tpg_simplified_mean"] / all["tpg_doppler_mean"])}};
 
   const json severity = severity_of(quantities, area_v);
 
@@ -327,23 +323,23 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
       residual = std::max(residual, std::abs(p_num.values[k]) / visc_max);
       iterations_sum += iterations.values[k];
     }
-    quality["leakage_max"] = number(leakage);
-    quality["energy_residual_max"] = number(residual);
+    quality["leakage_max"] = number_or_null(leakage);
+    quality["energy_residual_max"] = number_or_null(residual);
     quality["coupling_iterations_max"] = max_of(iterations);
     quality["coupling_iterations_mean"] = iterations_sum / static_cast<double>(iterations.t.size());
-    quality["multiplier_condition_max"] = number(max_of(condition));
+    quality["multiplier_condition_max"] = number_or_null(max_of(condition));
     // Periodicity: the last cycle against the one before (dissipation and forward volume).
     if (!steady && cycle_begin - period > -1e-9) {
       const Waveform previous = series_wave(series, &S::P_visc, cycle_begin - period, cycle_begin);
       const double last = integral(&S::P_visc), before = trapezoid(previous);
       const double one_apart = std::abs(last - before) / std::abs(last);
-      quality["periodicity"] = number(one_apart);
+      quality["periodicity"] = number_or_null(one_apart);
       // A response with a period of two cycles alternates: the cycle two before agrees better.
       quality["periodicity_two_apart"] = nullptr;
       if (cycle_begin - 2 * period > -1e-9) {
         const double two_before = trapezoid(series_wave(series, &S::P_visc, cycle_begin - 2 * period, cycle_begin - period));
         const double two_apart = std::abs(last - two_before) / std::abs(last);
-        quality["periodicity_two_apart"] = number(two_apart);
+        quality["periodicity_two_apart"] = number_or_null(two_apart);
         if (config.time.periodicity <= 0 && one_apart > 0.01 && two_apart < one_apart / 3)
           warnings.push_back("the cycles alternate: the last cycle's dissipation differs by " + engine::to_text(100 * one_apart) +
                              " % from the one before but by " + engine::to_text(100 * two_apart) +

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include <stdexcept>
 #include <tuple>
@@ -267,33 +268,31 @@ CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress) {
     const contract::CsvTable series = contract::read_csv(job.folder / "series.csv");
     const CaseConfig& config = job.spec.config;
     const double t_end = contract::column(series, &contract::StepRecord::t).back();
-    json indices = compute_indices(config, plan_sections(config), sections, series, t_end);
+    const SectionPlan plan = plan_sections(config);
+    // The last cycle (its error, when it has no ejection, fails the case), then the ones before
+    // it that the periodicity assessment and the average read, oldest first.
+    const json last = compute_indices(config, plan, sections, series, t_end);
     const int average = config.time.average_cycles;
-    const auto cycles = last_cycles_indices(config, plan_sections(config), sections, series, t_end,
-                                            std::max(average, config.time.periodicity > 0 ? 4 : 1));
-    int averaged = average;
-    if (config.time.periodicity > 0) {
-      // The same assessment as the stop's (CycleWatch); a period of two cycles takes their mean.
-      const CyclePeriod period = assess_period(cycles, config.time.periodicity);
-      if (period.cycles == 2) averaged = std::max(averaged, 2);
-      json& quality = indices["quality"];
-      quality["cycle_change"] = std::isfinite(period.change_one_apart) ? json(period.change_one_apart) : json(nullptr);
-      quality["cycle_change_two_apart"] =
-          std::isfinite(period.change_two_apart) ? json(period.change_two_apart) : json(nullptr);
-      quality["period_cycles"] = period.cycles > 0 ? json(period.cycles) : json(nullptr);
-      quality["periodic"] = period.cycles > 0;
+    std::vector<json> cycles = last_cycles_indices(config, plan, sections, series, t_end - inlet_period(config),
+                                                   std::max(average, config.time.periodicity > 0 ? 4 : 1) - 1);
+    cycles.push_back(last);
+    // The same assessment as the stop's (CycleWatch); a period of two cycles takes their mean.
+    std::optional<CyclePeriod> period;
+    if (config.time.periodicity > 0) period = assess_period(cycles, config.time.periodicity);
+    const int averaged = period && period->cycles == 2 ? std::max(average, 2) : average;
+    if (static_cast<int>(cycles.size()) < averaged)
+      throw std::runtime_error("the indices average " + std::to_string(averaged) + " cycles (time.average_cycles = " +
+                               std::to_string(average) + ") but only the last " + std::to_string(cycles.size()) +
+                               " have an ejection");
+    json indices = averaged > 1 ? mean_over_cycles(std::span(cycles).last(static_cast<std::size_t>(averaged))) : last;
+    json& quality = indices["quality"];
+    if (period) {
+      quality["cycle_change"] = number_or_null(period->change_one_apart);
+      quality["cycle_change_two_apart"] = number_or_null(period->change_two_apart);
+      quality["period_cycles"] = period->cycles > 0 ? json(period->cycles) : json(nullptr);
+      quality["periodic"] = period->cycles > 0;
     }
-    if (averaged > 1) {
-      if (static_cast<int>(cycles.size()) < averaged)
-        throw std::runtime_error("the indices average " + std::to_string(averaged) + " cycles (time.average_cycles = " +
-                                 std::to_string(average) + ") but only the last " + std::to_string(cycles.size()) +
-                                 " have an ejection");
-      const json quality = indices["quality"];  // the stop's assessment, kept over the mean
-      indices = mean_over_cycles(std::span(cycles).last(static_cast<std::size_t>(averaged)));
-      for (const char* key : {"cycle_change", "cycle_change_two_apart", "period_cycles", "periodic"})
-        if (quality.contains(key)) indices["quality"][key] = quality[key];
-    }
-    indices["quality"]["averaged_cycles"] = averaged;
+    quality["averaged_cycles"] = averaged;
     indices["case"] = job.spec.name;
     indices["grade"] = job.spec.grade ? json(*job.spec.grade) : json(nullptr);
     write_json_atomically(job.folder / "indices.json", indices);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "study/case_indices.hpp"
+#include "study/json_io.hpp"
 #include "study/protocol.hpp"
 #include "study/to_engine.hpp"
 
@@ -16,8 +17,6 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-double as_number(const json& v) { return v.is_number() ? v.get<double>() : nan; }
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 // The larger of two changes, NaN only when both are.
 double larger(double a, double b) {
@@ -32,12 +31,14 @@ CyclePeriod assess_period(std::span<const json> last_cycles, double tolerance) {
   CyclePeriod p;
   const std::size_t n = last_cycles.size();
   if (n >= 2) p.change_one_apart = cycle_change(last_cycles[n - 2], last_cycles[n - 1]);
-  if (n >= 4)
-    p.change_two_apart = larger(cycle_change(last_cycles[n - 3], last_cycles[n - 1]),
-                                cycle_change(last_cycles[n - 4], last_cycles[n - 2]));
-  // Both pairs two apart must agree: one pair can agree by chance while the response still drifts.
-  const bool two_pairs = n >= 4 && !std::isnan(cycle_change(last_cycles[n - 3], last_cycles[n - 1])) &&
-                         !std::isnan(cycle_change(last_cycles[n - 4], last_cycles[n - 2]));
+  bool two_pairs = false;
+  if (n >= 4) {
+    const double last = cycle_change(last_cycles[n - 3], last_cycles[n - 1]);
+    const double before = cycle_change(last_cycles[n - 4], last_cycles[n - 2]);
+    p.change_two_apart = larger(last, before);
+    // Both pairs two apart must agree: one pair can agree by chance while the response still drifts.
+    two_pairs = !std::isnan(last) && !std::isnan(before);
+  }
   if (!std::isnan(p.change_one_apart) && p.change_one_apart <= tolerance) p.cycles = 1;
   else if (two_pairs && p.change_two_apart <= tolerance) p.cycles = 2;
   return p;
@@ -66,8 +67,8 @@ json mean_over_cycles(std::span<const json> cycles) {
   const double count = static_cast<double>(cycles.size());
   const auto mean_of = [&](auto&& field_of) {
     double sum = 0;
-    for (const json& c : cycles) sum += as_number(field_of(c));
-    return number(sum / count);  // NaN (null) when any cycle's is null
+    for (const json& c : cycles) sum += number_of(field_of(c));
+    return number_or_null(sum / count);  // NaN (null) when any cycle's is null
   };
   json mean = last;
   // (Named copies of the keys: clang before 16 cannot capture a structured binding.)
@@ -91,8 +92,8 @@ json mean_over_cycles(std::span<const json> cycles) {
   json& quality = mean.at("quality");
   for (const char* key : {"leakage_max", "energy_residual_max", "coupling_iterations_max", "multiplier_condition_max"}) {
     double worst = nan;
-    for (const json& c : cycles) worst = larger(worst, as_number(c.at("quality").at(key)));
-    quality[key] = number(worst);
+    for (const json& c : cycles) worst = larger(worst, number_of(c.at("quality").at(key)));
+    quality[key] = number_or_null(worst);
   }
   quality["coupling_iterations_mean"] = mean_of([](const json& c) -> const json& { return c.at("quality").at("coupling_iterations_mean"); });
   for (const json& c : cycles)

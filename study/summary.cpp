@@ -24,7 +24,6 @@ using contract::QuantityInfo;
 
 namespace {
 
-double as_number(const json& v) { return v.is_number() ? v.get<double>() : NAN; }
 
 std::string csv_text(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -161,7 +160,7 @@ StudySummary summarise_study(const Protocol& protocol, const fs::path& protocol_
           clinical[key] = q.at("clinical");
           if (!q.at("minus").is_null() || !q.at("plus").is_null())
             sensitivity[key] = {{"minus", q.at("minus")}, {"plus", q.at("plus")}};
-          v.quantities[key] = as_number(q.at("value"));
+          v.quantities[key] = number_of(q.at("value"));
         }
         entry["quantities"] = quantities;
         entry["clinical"] = clinical;

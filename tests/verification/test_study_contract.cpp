@@ -282,14 +282,23 @@ TEST(StudyLimits, AWallTimeLimitFailsTheCaseWithItsReason) {
   if (!HasFailure()) fs::remove_all(folder);
 }
 
+namespace {
+
+// The short pulse's severe case alone, with these time keys and no checks.
+Protocol severe_case_with_time(const json& time, const std::string& name) {
+  json protocol = short_pulse_protocol();
+  protocol["cases"] = json::array({protocol["cases"][1]});
+  protocol["cases"][0]["time"] = time;
+  protocol.erase("checks");
+  return parse_protocol(protocol, name);
+}
+
+}  // namespace
+
 // time.average_cycles: the case's indices are the mean of its last cycles' (study/cycle_period.hpp),
 // here of cycles 2 and 3 of the short pulse, computed from the case's files one cycle at a time.
 TEST(StudyPeriodicity, AveragedCyclesGiveTheMeanOfTheirIndices) {
-  json protocol = short_pulse_protocol();
-  protocol["cases"] = json::array({protocol["cases"][1]});
-  protocol["cases"][0]["time"] = {{"cycles", 3}, {"average_cycles", 2}};
-  protocol.erase("checks");
-  const Protocol p = parse_protocol(protocol, "averaged");
+  const Protocol p = severe_case_with_time({{"cycles", 3}, {"average_cycles", 2}}, "averaged");
   const CaseSpec& spec = p.cases[0];
   const fs::path folder = fresh_folder("averaged");
   const CaseOutcome outcome = run_case({spec, folder});
@@ -332,11 +341,7 @@ TEST(StudyPeriodicity, AveragedCyclesGiveTheMeanOfTheirIndices) {
 // period found (tests/unit/study/test_cycle_period.cpp: the period of two cycles).
 TEST(StudyPeriodicity, ACaseStopsAtTheFirstCycleThatAgreesWithTheOneBefore) {
   for (const double tolerance : {0.5, 1e-12}) {
-    json protocol = short_pulse_protocol();
-    protocol["cases"] = json::array({protocol["cases"][1]});
-    protocol["cases"][0]["time"] = {{"cycles", 4}, {"periodicity", tolerance}, {"min_cycles", 2}};
-    protocol.erase("checks");
-    const Protocol p = parse_protocol(protocol, "periodic");
+    const Protocol p = severe_case_with_time({{"cycles", 4}, {"periodicity", tolerance}, {"min_cycles", 2}}, "periodic");
     const CaseSpec& spec = p.cases[0];
     const fs::path folder = fresh_folder("periodic");
     const CaseOutcome outcome = run_case({spec, folder});
