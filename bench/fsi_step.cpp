@@ -1,7 +1,7 @@
 // Benchmark of the FSI step on the paper's Test 1 (h = 1/n, θ_block = 45°, dt = 1e-3): during
 // the opening phase (steps 21..220: the leaflet opens, then rests on its stop; from step 155 at 1/16)
 // the mean time of a fluid-only step (tube without valve), an implicit FSI step (Aitken) and a
-// geometry-explicit FSI step, with the mean and max coupling iterations; then the same for
+// geometry-explicit FSI step (bordered: also by its two solves, FsiParams::joint_velocity_solve off), with the mean and max coupling iterations; then the same for
 // constant relaxation. Each FSI variant with the bordered solve and the monolithic one (the
 // default: the augmented LU, refactorised in every step in which the leaflet moved).
 // Usage: fsi_step [n=32] [interval=10] [all|bordered|monolithic|both] [cycle|opening|short] [r=1]
@@ -42,7 +42,8 @@ struct Timing {
   double krylov_per_solve = 0, solves_per_step = 0, factorisations = 0, column_solves_per_step = 0;
 };
 
-// kind: 0 fluid only, 1 implicit, 2 geometry-explicit; acceleration for kind 1.
+// kind: 0 fluid only, 1 implicit, 2 geometry-explicit (fluid and ω in one solve), 3 geometry-explicit
+// by the two solves and the secant; acceleration for kind 1.
 Timing run(const Mesh& mesh, int interval, int kind, CouplingParams::Acceleration acceleration, double mu,
            AugmentedSolve solve = AugmentedSolve::bordered) {
   ChannelBoundaryOptions bc;
@@ -58,7 +59,8 @@ Timing run(const Mesh& mesh, int interval, int kind, CouplingParams::Acceleratio
   lp.time_scheme = time_scheme;
   RigidLeaflet leaflet(lp);
   FsiParams params;
-  params.scheme = kind == 2 ? CouplingScheme::geometry_explicit : CouplingScheme::implicit;
+  params.scheme = kind >= 2 ? CouplingScheme::geometry_explicit : CouplingScheme::implicit;
+  params.joint_velocity_solve = kind != 3;
   params.coupling.acceleration = acceleration;
   params.coupling.constant_relaxation = mu;
   params.coupling.max_iterations = 200;
@@ -146,6 +148,7 @@ int main(int argc, char** argv) {
   const bool all = only == "all";
   if (only != "monolithic") {
     row("bordered, geometry-explicit", run(mesh, interval, 2, aitken, 0));
+    row("bordered, geometry-explicit, two solves", run(mesh, interval, 3, aitken, 0));
     row("bordered, implicit, Aitken", run(mesh, interval, 1, aitken, 0));
   }
   if (only != "bordered") {

@@ -7,7 +7,14 @@ namespace engine {
 
 KrylovResult gmres(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                    const Preconditioner& preconditioner, double tolerance, int max_iterations, bool from_guess) {
+  return gmres([&a](const Eigen::VectorXd& v, Eigen::VectorXd& y) { y.noalias() = a * v; }, b, x, preconditioner,
+               tolerance, max_iterations, from_guess);
+}
+
+KrylovResult gmres(const LinearOperator& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                   const Preconditioner& preconditioner, double tolerance, int max_iterations, bool from_guess) {
   KrylovResult result;
+  Eigen::VectorXd ax;
   const Eigen::Index n = b.size();
   if (!from_guess || x.size() != n) x = Eigen::VectorXd::Zero(n);
   const double b_norm = b.norm();
@@ -16,7 +23,8 @@ KrylovResult gmres(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::Vecto
     result.converged = true;
     return result;
   }
-  const Eigen::VectorXd r0 = from_guess ? Eigen::VectorXd(b - a * x) : b;
+  if (from_guess) a(x, ax);
+  const Eigen::VectorXd r0 = from_guess ? Eigen::VectorXd(b - ax) : b;
   const double r0_norm = r0.norm();
   result.relative_residual = r0_norm / b_norm;
   if (result.relative_residual <= tolerance) {
@@ -32,7 +40,8 @@ KrylovResult gmres(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::Vecto
   int k = 0;
   for (; k < m; ++k) {
     preconditioner(v[k], z[k]);
-    Eigen::VectorXd w = a * z[k];
+    Eigen::VectorXd w;
+    a(z[k], w);
     for (int i = 0; i <= k; ++i) {  // modified Gram–Schmidt
       h(i, k) = w.dot(v[i]);
       w -= h(i, k) * v[i];
@@ -63,7 +72,8 @@ KrylovResult gmres(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::Vecto
   for (int i = 0; i < k; ++i) x += y[i] * z[i];
   result.iterations = k;
   // Confirm with the true residual (the recurrence can drift by rounding).
-  result.relative_residual = (b - a * x).norm() / b_norm;
+  a(x, ax);
+  result.relative_residual = (b - ax).norm() / b_norm;
   result.converged = result.relative_residual <= 10.0 * tolerance;
   return result;
 }

@@ -16,11 +16,16 @@ struct KrylovResult {
 };
 
 using Preconditioner = std::function<void(const Eigen::VectorXd& r, Eigen::VectorXd& z)>;  // z = M^{-1} r
+using LinearOperator = std::function<void(const Eigen::VectorXd& x, Eigen::VectorXd& y)>;  // y = A x
 
 // Solves A x = b until |b - A x| <= tolerance |b| or max_iterations: from x = 0, or, with
 // `from_guess`, from the x passed in when it has b's size (a warm start from the solution of a
 // neighbouring system: the previous coupling iteration's or time step's).
 KrylovResult gmres(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                   const Preconditioner& preconditioner, double tolerance, int max_iterations,
+                   bool from_guess = false);
+// The same for an operator given as a function (a matrix bordered by a few dense rows and columns).
+KrylovResult gmres(const LinearOperator& a, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                    const Preconditioner& preconditioner, double tolerance, int max_iterations,
                    bool from_guess = false);
 

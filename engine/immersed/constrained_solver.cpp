@@ -1,6 +1,8 @@
 #include "engine/immersed/constrained_solver.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "engine/common/errors.hpp"
 #include "engine/common/stopwatch.hpp"
@@ -145,6 +147,84 @@ Eigen::VectorXd ConstrainedSolver::solve_augmented(const Eigen::VectorXd& rhs, i
   return x;
 }
 
+void ConstrainedSolver::precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
+  if (method_ == AugmentedSolve::bordered)
+    border_.apply(r, z);
+  else
+    lu_.solve(r, z);
+}
+
+void ConstrainedSolver::refactorise_after_failure() {
+  ++counts_.krylov_fallbacks;
+  ++counts_.factorisations;
+  if (method_ == AugmentedSolve::bordered) {
+    border_.factorise_fluid(*fluid_matrix_);
+    border_.set_border(augmented_);
+    return;
+  }
+  lu_.factorise(augmented_);
+  factorisation_is_current_ = true;
+  factorised_points_ = prepared_points_;
+}
+
+Eigen::VectorXd ConstrainedSolver::solve_augmented_with_scalar(const Eigen::VectorXd& rhs, const Eigen::VectorXd& g,
+                                                               const Eigen::VectorXd& c, double alpha, double s_scale) {
+  const auto start = Clock::now();
+  const Eigen::Index n = augmented_.rows();
+  if (rhs.size() != n || g.size() != n || c.size() != n)
+    throw LinearSolverError("solve_augmented_with_scalar: vectors of the wrong size");
+  // The scalar row weighed so that its residual counts like the fluid rows' (s ~ s_scale).
+  const double rhs_norm = rhs.norm();
+  const double weight = rhs_norm > 0.0 && std::abs(s_scale) > 0.0 ? rhs_norm / std::abs(s_scale) : 1.0;
+  Eigen::VectorXd b(n + 1);
+  b.head(n) = rhs;
+  b[n] = weight * alpha;
+  const LinearOperator bordered = [&](const Eigen::VectorXd& v, Eigen::VectorXd& y) {
+    y.resize(n + 1);
+    y.head(n).noalias() = augmented_ * v.head(n);
+    y.head(n) -= v[n] * g;
+    y[n] = weight * (v[n] - c.dot(v.head(n)));
+  };
+  // The exact inverse of [P, −g; −w c^T, w]: y = P^{-1} r_x, s = (r_s / w + c . y) / σ,
+  // x = y + s P^{-1} g, with σ = 1 − c . P^{-1} g.
+  Eigen::VectorXd pg;
+  double sigma = 0.0;
+  const auto eliminate = [&] {
+    precondition(g, pg);
+    sigma = 1.0 - c.dot(pg);
+    if (!std::isfinite(sigma) || sigma == 0.0)
+      throw LinearSolverError("solve_augmented_with_scalar: the scalar's Schur complement is " + std::to_string(sigma));
+  };
+  const Preconditioner preconditioner = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+    Eigen::VectorXd y;
+    precondition(r.head(n), y);
+    const double s = (r[n] / weight + c.dot(y)) / sigma;
+    z.resize(n + 1);
+    z.head(n) = y + s * pg;
+    z[n] = s;
+  };
+  eliminate();
+  Eigen::VectorXd& last = last_solutions_[2];
+  Eigen::VectorXd x = params_.warm_start && last.size() == n + 1 ? last : Eigen::VectorXd();
+  const Eigen::VectorXd guess = x;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if (attempt == 1) x = guess;
+    const KrylovResult r = gmres(bordered, b, x, preconditioner, params_.krylov_tolerance,
+                                 params_.max_krylov_iterations, x.size() == n + 1);
+    ++counts_.krylov_solves;
+    counts_.krylov_iterations += r.iterations;
+    if (r.converged) break;
+    if (attempt == 1)
+      throw LinearSolverError("augmented solve with a scalar: GMRES on fresh factors left the relative residual " +
+                              std::to_string(r.relative_residual));
+    refactorise_after_failure();
+    eliminate();
+  }
+  last = x;
+  counts_.solve_seconds += seconds_since(start);
+  return x;
+}
+
 void ConstrainedSolver::solve_bordered(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
   const auto preconditioner = [this](const Eigen::VectorXd& v, Eigen::VectorXd& z) { border_.apply(v, z); };
   const Eigen::VectorXd guess = x;
@@ -159,10 +239,7 @@ void ConstrainedSolver::solve_bordered(const Eigen::VectorXd& rhs, Eigen::Vector
       throw LinearSolverError("bordered solve: GMRES on a fresh fluid factorisation left the relative residual " +
                               std::to_string(r.relative_residual));
     // The fluid block's factorisation is too old for this matrix: refresh it and the border.
-    ++counts_.krylov_fallbacks;
-    border_.factorise_fluid(*fluid_matrix_);
-    ++counts_.factorisations;
-    border_.set_border(augmented_);
+    refactorise_after_failure();
   }
 }
 
@@ -174,11 +251,7 @@ void ConstrainedSolver::solve_monolithic(const Eigen::VectorXd& rhs, Eigen::Vect
     ++counts_.krylov_solves;
     counts_.krylov_iterations += r.iterations;
     if (r.converged) return;
-    ++counts_.krylov_fallbacks;
-    lu_.factorise(augmented_);
-    ++counts_.factorisations;
-    factorisation_is_current_ = true;
-    factorised_points_ = prepared_points_;
+    refactorise_after_failure();
   }
   lu_.solve(rhs, x);
   ++counts_.direct_solves;

@@ -77,6 +77,15 @@ class ConstrainedSolver {
   // `sequence` names a kind of right-hand side (0: the step's, 1: the geometry-explicit unit
   // motion's); GMRES starts from the last solution of the same sequence (params.warm_start).
   Eigen::VectorXd solve_augmented(const Eigen::VectorXd& rhs, int sequence = 0);
+  // The augmented system bordered by one scalar unknown s that drives it and answers it (the
+  // geometry-explicit step's ω, where the structure answers the load affinely):
+  //   A x − s g = rhs,   s − c . x = alpha.
+  // GMRES on the bordered operator, preconditioned by eliminating s on the augmented
+  // preconditioner P (one extra application, P^{-1} g, per call): one solve where the affine
+  // split x0 + ω x1 takes two. s_scale, the expected size of s, weighs its row like the others,
+  // so that the tolerance holds s too. Returns x with s appended. Warm starts: sequence 2.
+  Eigen::VectorXd solve_augmented_with_scalar(const Eigen::VectorXd& rhs, const Eigen::VectorXd& g,
+                                              const Eigen::VectorXd& c, double alpha, double s_scale);
   ConstrainedSolution split(const FluidSolver& fluid, const SurfaceInterpolation& k, const Eigen::VectorXd& x,
                             const PressureEnrichment* enrichment = nullptr) const;
 
@@ -90,7 +99,9 @@ class ConstrainedSolver {
   // Solve in place: x holds the warm start (or is empty) on entry, the solution on return.
   void solve_bordered(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
   void solve_monolithic(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
-  std::array<Eigen::VectorXd, 2> last_solutions_;  // per sequence: the warm starts
+  void precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;  // by the current factors
+  void refactorise_after_failure();  // GMRES did not converge: fresh factors for this matrix
+  std::array<Eigen::VectorXd, 3> last_solutions_;  // per sequence: the warm starts
   LinearSolverParams params_;
   AugmentedSolve method_;
   BorderedPreconditioner border_;

@@ -1,7 +1,9 @@
 #include "engine/run/fsi_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include "engine/common/errors.hpp"
@@ -98,6 +100,18 @@ void FsiSolver::step_implicit(double t_new, double dt, Refactorise refactorise) 
   accept(last, t_new);
 }
 
+Eigen::VectorXd FsiSolver::moment_row(const SurfaceInterpolation& k, Eigen::Index unknowns) const {
+  // M = sum_i r_i × λ_i = sum_i (r_x λ_y − r_y λ_x), the multipliers last (surface_load).
+  Eigen::VectorXd row = Eigen::VectorXd::Zero(unknowns);
+  const Eigen::Index first = unknowns - 2 * k.size();
+  for (int i = 0; i < k.size(); ++i) {
+    const Vector2 r = k.points[i] - params_.moment_centre;
+    row[first + SurfaceInterpolation::row(i, 0)] = -r.y();
+    row[first + SurfaceInterpolation::row(i, 1)] = r.x();
+  }
+  return row;
+}
+
 void FsiSolver::step_geometry_explicit(double t_new, double dt, Refactorise refactorise) {
   // Surface at the position extrapolated from ω^n, ω^{n-1}; the fluid is then affine in ω:
   // solution(ω) = s_0 + ω s_1 with s_0 for u_Σ = 0 and s_1 for the unit rotation's u_Σ (b = 0).
@@ -109,21 +123,56 @@ void FsiSolver::step_geometry_explicit(double t_new, double dt, Refactorise refa
   e.enrichment = enrich(kinematics);
   constrained_.prepare(fluid_, e.interpolation, refactorise, &e.enrichment);
   const int m = 2 * e.interpolation.size();
-  const Eigen::VectorXd x0 = constrained_.solve_augmented(constrained_.rhs_of(fluid_.rhs(), Eigen::VectorXd::Zero(m)));
+  const Eigen::VectorXd step_rhs = constrained_.rhs_of(fluid_.rhs(), Eigen::VectorXd::Zero(m));
+  const auto unit_motion_rhs = [&] {  // u_Σ of ω = 1, b = 0
+    StructureState unit = kinematics;
+    unit.velocities = Eigen::VectorXd::Ones(1);
+    return constrained_.rhs_of(Eigen::VectorXd::Zero(fluid_.rhs().size()), surface_velocity(unit, e.interpolation));
+  };
+  const auto unit_motion_solve = [&] { return constrained_.solve_augmented(unit_motion_rhs(), 1); };
+  const auto finish = [&](const Eigen::VectorXd& x, const StructureState& trial, const StructureLoad& load,
+                          double residual) {
+    report_.coupling_iterations = 1;
+    report_.residual_history = {residual};
+    e.fluid = constrained_.split(fluid_, e.interpolation, x, &e.enrichment);
+    e.trial = trial;
+    e.load = load;
+    accept(e, t_new);
+  };
+
+  Eigen::VectorXd x0, x1;
+  // Moving, with ω^{n+1} = offset + per_moment M(λ): one solve for (u, p, e, λ, ω) together.
+  const std::optional<AffineAnswer> answer = params_.joint_velocity_solve && omega_n.size() == 1 && omega_n[0] != 0.0
+                                                 ? structure_.affine_answer(t_new, dt)
+                                                 : std::nullopt;
+  if (answer) {
+    const Eigen::Index unknowns = step_rhs.size();
+    const Eigen::VectorXd joint = constrained_.solve_augmented_with_scalar(
+        step_rhs, unit_motion_rhs(), answer->per_moment * moment_row(e.interpolation, unknowns), answer->offset, omega_n[0]);
+    const double omega = joint[unknowns];
+    Eigen::VectorXd x = joint.head(unknowns);
+    const StructureLoad load = load_of(e.interpolation, x.tail(m));
+    const StructureState trial = structure_.trial(load, t_new, dt);
+    // Off the stops the structure answers the solve's ω, to the tolerance; a clamp (a stop reached)
+    // answers 0, and the split below finds the clamped step from x and x1.
+    const double residual = std::abs(trial.velocities[0] - omega);
+    if (residual <= 1e-8 * std::max(std::abs(omega), std::abs(omega_n[0]))) return finish(x, trial, load, residual);
+    x1 = unit_motion_solve();
+    x0 = x - omega * x1;
+  } else {
+    x0 = constrained_.solve_augmented(step_rhs);
+  }
   const StructureLoad m0 = load_of(e.interpolation, x0.tail(m));
   // At rest (ω^n = 0) with M0 holding the leaflet where it is (on a stop, or fixed), the secant
   // below starts and ends at ω = 0 without reading M1: the unit-motion solve is skipped, and the
   // result is x0 exactly as before (x0 + 0 x1). It halves the solves of a resting step.
   const bool rests = omega_n[0] == 0.0 && structure_.trial(m0, t_new, dt).velocities[0] == 0.0;
-  Eigen::VectorXd x1 = Eigen::VectorXd::Zero(x0.size());
   StructureLoad m1;
-  if (!rests) {
-    StructureState unit = kinematics;
-    unit.velocities = Eigen::VectorXd::Ones(1);
-    x1 = constrained_.solve_augmented(
-        constrained_.rhs_of(Eigen::VectorXd::Zero(fluid_.rhs().size()), surface_velocity(unit, e.interpolation)), 1);
-    m1 = load_of(e.interpolation, x1.tail(m));
-  }
+  if (rests)
+    x1 = Eigen::VectorXd::Zero(x0.size());
+  else if (x1.size() == 0)
+    x1 = unit_motion_solve();
+  if (!rests) m1 = load_of(e.interpolation, x1.tail(m));
   // The structure answers each load; with M(ω) = M0 + ω M1 the exact fixed point of the scalar
   // mid-point equation is found by the secant method in two evaluations (it is linear in ω
   // unless a stop clamps it, and a clamp gives ω = 0 whatever the load).
@@ -140,13 +189,9 @@ void FsiSolver::step_geometry_explicit(double t_new, double dt, Refactorise refa
   const double residual_b = trial.velocities[0] - omega;
   if (std::abs(residual_b - residual_a) > 0.0) omega = omega - residual_b * (omega - omega_a) / (residual_b - residual_a);
   std::tie(trial, load) = trial_for(omega);
-  report_.coupling_iterations = 1;
-  report_.residual_history = {std::abs(trial.velocities[0] - omega)};
+  const double residual = std::abs(trial.velocities[0] - omega);
   omega = trial.velocities[0];  // the structure's answer (0 when clamped at a stop)
-  e.fluid = constrained_.split(fluid_, e.interpolation, x0 + omega * x1, &e.enrichment);
-  e.trial = trial;
-  e.load = load_of(e.interpolation, e.fluid.multipliers);
-  accept(e, t_new);
+  finish(x0 + omega * x1, trial, load_of(e.interpolation, (x0 + omega * x1).tail(m)), residual);
 }
 
 namespace {

@@ -36,6 +36,11 @@ struct FsiParams {
   // cell per step and a 10-step-old factorisation needs 13.5 GMRES iterations per solve instead
   // of 2 (docs/performance.md).
   bool refactorise_every_step = true;
+  // Geometry-explicit, while the leaflet moves and the structure answers the load affinely
+  // (Structure::affine_answer): fluid and ω in one augmented solve bordered by ω
+  // (ConstrainedSolver::solve_augmented_with_scalar) instead of two solves (u_Σ = 0, unit ω) and
+  // the secant; the same step to the GMRES tolerance. A clamp at a stop falls back to the split.
+  bool joint_velocity_solve = true;
   // The pressure across the surface: Heaviside enrichment of the cut triangles (default) or the
   // paper's continuous P1 pressure (PressureJump::none); rebuilt at every placement of the surface.
   EnrichmentParams enrichment;
@@ -104,6 +109,8 @@ class FsiSolver {
   Evaluation evaluate(const Eigen::VectorXd& omega, double t_new, double dt, Refactorise refactorise);
   void step_implicit(double t_new, double dt, Refactorise refactorise);
   void step_geometry_explicit(double t_new, double dt, Refactorise refactorise);
+  // The moment about the hinge as a row over the augmented unknowns (on the multipliers).
+  Eigen::VectorXd moment_row(const SurfaceInterpolation& k, Eigen::Index unknowns) const;
   void accept(const Evaluation& e, double t_new);
 
   FluidSolver& fluid_;

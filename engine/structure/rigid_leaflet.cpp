@@ -130,6 +130,22 @@ double RigidLeaflet::theta_update(double omega_new, double dt) const {
   return theta(state_) - 0.5 * dt * (omega_new + omega(state_));
 }
 
+AffineAnswer RigidLeaflet::free_answer(double dt) const {
+  // BDF2: 3ω^{n+1} = 4ω^n − ω^{n−1} + 2δt M/J; mid-point: ω^{n+1} = ω^n + δt M/J.
+  const double inertia = params_.inertia;
+  if (second_order_step(dt))
+    return {(4.0 * omega(state_) - omega(previous_)) / 3.0, 2.0 * dt / (3.0 * inertia)};
+  return {omega(state_), dt / inertia};
+}
+
+std::optional<AffineAnswer> RigidLeaflet::affine_answer(double t_new, double dt) const {
+  require(std::isfinite(dt) && dt > 0.0, "dt", dt, "must be positive and finite");
+  require(std::isfinite(t_new), "t_new", t_new, "must be finite");
+  // On a stop the answer is a release rule (the moment's sign), not affine.
+  if (params_.mode != MotionMode::free || contact(state_) != Contact::none) return std::nullopt;
+  return free_answer(dt);
+}
+
 StructureState RigidLeaflet::free_trial(double moment, double t_new, double dt) const {
   const double theta_n = theta(state_);
   const double omega_n = omega(state_);
@@ -145,8 +161,8 @@ StructureState RigidLeaflet::free_trial(double moment, double t_new, double dt) 
   const double inertia = params_.inertia;
   const bool bdf2 = second_order_step(dt);
   const double omega_old = bdf2 ? omega(previous_) : 0.0;  // ω^{n−1}
-  const double omega_new =
-      bdf2 ? (4.0 * omega_n - omega_old + 2.0 * dt * moment / inertia) / 3.0 : omega_n + dt * moment / inertia;
+  const AffineAnswer answer = free_answer(dt);
+  const double omega_new = answer.offset + answer.per_moment * moment;
   StructureState state = clamped(t_new, theta_update(omega_new, dt), omega_new);
   state.time_step = dt;
   // ω^{n+1} M = (E_s^{n+1} − E_s^n)/δt + history_power + D_struct with the unclamped ω^{n+1}

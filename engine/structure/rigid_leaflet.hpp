@@ -59,6 +59,7 @@ class RigidLeaflet final : public Structure {
   const StructureState& state() const override { return state_; }
   StructureState kinematic_state(const Eigen::VectorXd& interface_values, double t_new, double dt) const override;
   StructureState trial(const StructureLoad& load, double t_new, double dt) const override;
+  std::optional<AffineAnswer> affine_answer(double t_new, double dt) const override;  // free, off the stops
   void commit(const StructureState& trial) override;
   double kinetic_energy(const StructureState& state) const override;
   Vector2 surface_velocity(const StructureState& state, const Point& x) const override;
@@ -89,6 +90,7 @@ class RigidLeaflet final : public Structure {
   StructureState make_state(double time, double theta, double omega, Contact contact) const;
   StructureState prescribed_state(double time) const;
   StructureState free_trial(double moment, double t_new, double dt) const;
+  AffineAnswer free_answer(double dt) const;  // free_trial's ω^{n+1} off the stops, before a clamp
   // Whether a free step of δt from the committed state is a BDF2 step (else the mid-point scheme).
   bool second_order_step(double dt) const;
   // θ^{n+1} for ω^{n+1} by the step's scheme, before the stops.

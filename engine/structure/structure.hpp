@@ -3,6 +3,7 @@
 // coupling loop only through its interface unknowns (the rigid leaflet: ω) and by the fluid only
 // through the surface geometry and the surface velocity u_Σ(x).
 #include <Eigen/Core>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -21,6 +22,13 @@ struct StructureLoad {
 // Where a stop-limited coordinate sits. block_stop: the opening stop (rigid leaflet θ = θ_block);
 // max_stop: the closing stop (θ = θ_max).
 enum class Contact { none, block_stop, max_stop };
+
+// The trial's interface velocity as an affine function of the load's moment where it is one (a
+// free rotation off its stops, before any clamp): ω^{n+1} = offset + per_moment · M^{n+1}.
+struct AffineAnswer {
+  double offset = 0.0;      // [rad/s]
+  double per_moment = 0.0;  // [rad/s per dyn cm/cm]
+};
 
 // A state of the structure at one time: the committed state, the trial answer to a load, or the
 // kinematic state the fluid sees for a coupling iterate. Plain data, copyable (checkpoints).
@@ -57,6 +65,10 @@ class Structure {
   // The structure's answer at t_new = state().time + dt to `load`, from the committed state, without
   // committing. Pure: a function of (committed state, load, dt) only.
   virtual StructureState trial(const StructureLoad& load, double t_new, double dt) const = 0;
+  // trial()'s velocity as an affine function of the moment, if it is one for this step from the
+  // committed state (a clamp may still follow: compare with trial() before trusting it). Lets the
+  // geometry-explicit coupling solve the fluid and ω in one linear system. Default: none.
+  virtual std::optional<AffineAnswer> affine_answer(double /*t_new*/, double /*dt*/) const { return std::nullopt; }
   // Accepts a state returned by trial() as the new committed state (the step is over).
   virtual void commit(const StructureState& trial) = 0;
 

@@ -37,6 +37,10 @@ struct PaperFsiOptions {
   // engine's defaults are the paper's (Euler, transient τ); a protocol's are BDF2 with the steady τ.
   engine::TimeScheme time_scheme = engine::TimeScheme::euler;
   bool supg_time_scale = true;
+  // The augmented solve (the engine's default: monolithic) and the geometry-explicit step's joint
+  // solve for ω (FsiParams::joint_velocity_solve).
+  engine::AugmentedSolve augmented_solve = engine::AugmentedSolve::monolithic;
+  bool joint_velocity_solve = true;
 };
 
 // A protocol's time defaults (today BDF2 with the steady τ) on these options.
@@ -71,6 +75,8 @@ inline std::vector<FsiSample> run_paper_fsi(const PaperFsiOptions& o) {
   fp.coupling.acceleration = o.acceleration;
   fp.coupling.constant_relaxation = o.constant_relaxation;
   fp.coupling.max_iterations = o.max_coupling_iterations;
+  fp.augmented_solve = o.augmented_solve;
+  fp.joint_velocity_solve = o.joint_velocity_solve;
   FsiSolver fsi(fluid, leaflet, fp);
   std::vector<FsiSample> samples;
   const long steps = std::lround(o.t_end / o.dt);
