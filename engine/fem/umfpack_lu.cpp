@@ -1,9 +1,11 @@
 #include "engine/fem/umfpack_lu.hpp"
 
+#include <malloc.h>
 #include <umfpack.h>
 
 #include <algorithm>
 #include <cstdlib>
+#include <mutex>
 #include <string>
 
 #include "engine/common/errors.hpp"
@@ -12,7 +14,25 @@ namespace engine {
 
 static_assert(UMFPACK_CONTROL == 20, "control_ is sized for UMFPACK_CONTROL");
 
+namespace {
+
+// UMFPACK allocates its numeric workspace (tens of MB) at every factorisation and frees it after.
+// glibc serves blocks that large with fresh mmap pages and gives them back on free, so each
+// factorisation paid the kernel's page faults and zeroing: a fresh fluid LU at h = 1/32 took
+// 101 ms, 36 ms with the blocks kept on the heap (docs/performance.md, "The allocator"). The
+// largest mmap threshold glibc allows (32 MiB) and a trim threshold above the workspace keep them.
+void keep_large_blocks_on_the_heap() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+  });
+}
+
+}  // namespace
+
 UmfpackLu::UmfpackLu() {
+  keep_large_blocks_on_the_heap();
   umfpack_di_defaults(control_);
   // The pattern is structurally symmetric (a full 3x3 block per vertex pair): AMD on A + A^T
   // with diagonal pivoting preferred measured 2-3x faster than the unsymmetric COLAMD strategy
