@@ -1,7 +1,7 @@
 // The rigid leaflet's BDF2 scheme (RigidLeafletParams::time_scheme = bdf2): second order against
 // an exact solution where the mid-point scheme is first order, its energy identity with the
 // history term, the Euler (mid-point) steps where the history is missing or not smooth, and the
-// checkpoint of the second time level.
+// checkpoint of the second time level; the affine answer to the moment off the stops.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -154,4 +154,32 @@ TEST(RigidLeafletBdf2, CheckpointCarriesTheSecondTimeLevel) {
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("valve.time_scheme"), std::string::npos) << e.what();
   }
+}
+
+// Structure::affine_answer, which the geometry-explicit step's joint solve for ω relies on: off the
+// stops the trial's ω is offset + per_moment M for any moment, under either scheme (exactly: the
+// trial computes it so); on a stop, and for a fixed leaflet, there is none (a release rule and no
+// answer to the load).
+TEST(RigidLeafletBdf2, AffineAnswerIsTheTrialsVelocityOffTheStops) {
+  for (const TimeScheme scheme : {TimeScheme::euler, TimeScheme::bdf2}) {
+    RigidLeaflet leaflet(leaflet_test::free_params(45.0, 60.0, 0.3, scheme));
+    for (int n = 0; n < 3; ++n) step(leaflet, 0.05, 1e-3);
+    const double t_new = leaflet.state().time + 1e-3;
+    const auto answer = leaflet.affine_answer(t_new, 1e-3);
+    ASSERT_TRUE(answer.has_value());
+    const double inertia = leaflet.params().inertia;
+    EXPECT_DOUBLE_EQ(answer->per_moment, scheme == TimeScheme::bdf2 ? 2e-3 / (3.0 * inertia) : 1e-3 / inertia);
+    for (const double moment : {-40.0, 0.0, 0.7, 25.0})
+      EXPECT_EQ(RigidLeaflet::omega(leaflet.trial(StructureLoad{moment}, t_new, 1e-3)),
+                answer->offset + answer->per_moment * moment)
+          << "moment " << moment;
+    int guard = 0;
+    while (RigidLeaflet::contact(step(leaflet, 2000.0, 1e-3)) == Contact::none && ++guard < 1000) {}
+    ASSERT_EQ(RigidLeaflet::contact(leaflet.state()), Contact::block_stop);
+    EXPECT_FALSE(leaflet.affine_answer(leaflet.state().time + 1e-3, 1e-3).has_value());
+  }
+  RigidLeafletParams fixed = leaflet_test::free_params(45.0, 60.0);
+  fixed.mode = MotionMode::fixed;
+  fixed.fixed_theta_deg = 60.0;
+  EXPECT_FALSE(RigidLeaflet(fixed).affine_answer(1e-3, 1e-3).has_value());
 }
