@@ -16,16 +16,17 @@ static_assert(UMFPACK_CONTROL == 20, "control_ is sized for UMFPACK_CONTROL");
 
 namespace {
 
-// UMFPACK allocates its numeric workspace (tens of MB) at every factorisation and frees it after.
-// glibc serves blocks that large with fresh mmap pages and gives them back on free, so each
-// factorisation paid the kernel's page faults and zeroing: a fresh fluid LU at h = 1/32 took
-// 101 ms, 36 ms with the blocks kept on the heap (docs/performance.md, "The allocator"). The
-// largest mmap threshold glibc allows (32 MiB) and a trim threshold above the workspace keep them.
+// UMFPACK allocates its numeric workspace (tens to hundreds of MB) at every factorisation and
+// frees it after. glibc serves blocks that large with fresh mmap pages and unmaps them on free, so
+// each factorisation paid the kernel's page faults and zeroing: a fresh fluid LU took 101 ms at
+// h = 1/32 and 475 ms at 1/64, 35 and 196 ms with the blocks kept on the heap (docs/performance.md,
+// "The allocator"). No mmap for large blocks, and a trim threshold above the workspace, keep them
+// there for the next factorisation. Process-wide: a worker runs one case.
 void keep_large_blocks_on_the_heap() {
   static std::once_flag once;
   std::call_once(once, [] {
-    mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
-    mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+    mallopt(M_MMAP_MAX, 0);
+    mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
   });
 }
 
