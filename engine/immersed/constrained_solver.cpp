@@ -175,7 +175,8 @@ Eigen::VectorXd ConstrainedSolver::solve_augmented_with_scalar(const Eigen::Vect
     throw LinearSolverError("solve_augmented_with_scalar: vectors of the wrong size");
   // The scalar row weighed so that its residual counts like the fluid rows' (s ~ s_scale).
   const double rhs_norm = rhs.norm();
-  const double weight = rhs_norm > 0.0 && std::abs(s_scale) > 0.0 ? rhs_norm / std::abs(s_scale) : 1.0;
+  const double scale = std::max(std::abs(s_scale), std::abs(alpha));
+  const double weight = rhs_norm > 0.0 && scale > 0.0 ? rhs_norm / scale : 1.0;
   Eigen::VectorXd b(n + 1);
   b.head(n) = rhs;
   b[n] = weight * alpha;
@@ -216,7 +217,7 @@ Eigen::VectorXd ConstrainedSolver::solve_augmented_with_scalar(const Eigen::Vect
     if (r.converged) break;
     if (attempt == 1)
       throw LinearSolverError("augmented solve with a scalar: GMRES on fresh factors left the relative residual " +
-                              std::to_string(r.relative_residual));
+                              to_text(r.relative_residual));
     refactorise_after_failure();
     eliminate();
   }

@@ -82,8 +82,10 @@ class ConstrainedSolver {
   //   A x − s g = rhs,   s − c . x = alpha.
   // GMRES on the bordered operator, preconditioned by eliminating s on the augmented
   // preconditioner P (one extra application, P^{-1} g, per call): one solve where the affine
-  // split x0 + ω x1 takes two. s_scale, the expected size of s, weighs its row like the others,
-  // so that the tolerance holds s too. Returns x with s appended. Warm starts: sequence 2.
+  // split x0 + ω x1 takes two. s_scale, the expected size of s (with |alpha| as a floor), weighs
+  // its row like the others, so that the tolerance holds s too; too small a scale overweighs the
+  // row until its rounding alone breaks the tolerance. Returns x with s appended. Warm starts:
+  // sequence 2.
   Eigen::VectorXd solve_augmented_with_scalar(const Eigen::VectorXd& rhs, const Eigen::VectorXd& g,
                                               const Eigen::VectorXd& c, double alpha, double s_scale);
   ConstrainedSolution split(const FluidSolver& fluid, const SurfaceInterpolation& k, const Eigen::VectorXd& x,

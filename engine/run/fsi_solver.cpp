@@ -140,15 +140,28 @@ void FsiSolver::step_geometry_explicit(double t_new, double dt, Refactorise refa
     accept(e, t_new);
   };
 
-  Eigen::VectorXd x0, x1;
+  Eigen::VectorXd x0, x1, joint;
   // Moving, with ω^{n+1} = offset + per_moment M(λ): one solve for (u, p, e, λ, ω) together.
   const std::optional<AffineAnswer> answer = params_.joint_velocity_solve && omega_n.size() == 1 && omega_n[0] != 0.0
                                                  ? structure_.affine_answer(t_new, dt)
                                                  : std::nullopt;
   if (answer) {
     const Eigen::Index unknowns = step_rhs.size();
-    const Eigen::VectorXd joint = constrained_.solve_augmented_with_scalar(
-        step_rhs, unit_motion_rhs(), answer->per_moment * moment_row(e.interpolation, unknowns), answer->offset, omega_n[0]);
+    // ω^{n+1}'s size, for the weight of its row, with a floor of 0.1 rad/s (the leaflet swings at
+    // 1-20 rad/s): where it leaves a stop or turns, ω is 1e-4 rad/s, and a row weighed by that much
+    // (1e8 against the fluid's) stalled GMRES at 1e-9 (FsiGeometryExplicit.JointSolveHoldsWhereTheLeafletLeavesItsStop).
+    // The floor still holds ω to 1e-13 rad/s.
+    const double omega_scale = std::max({std::abs(omega_n[0]), std::abs(previous_velocities_[0]), 0.1});
+    try {
+      joint = constrained_.solve_augmented_with_scalar(
+          step_rhs, unit_motion_rhs(), answer->per_moment * moment_row(e.interpolation, unknowns), answer->offset,
+          omega_scale);
+    } catch (const LinearSolverError&) {
+      joint.resize(0);  // GMRES did not converge even on fresh factors: the two solves below
+    }
+  }
+  if (answer && joint.size() > 0) {
+    const Eigen::Index unknowns = step_rhs.size();
     const double omega = joint[unknowns];
     Eigen::VectorXd x = joint.head(unknowns);
     const StructureLoad load = load_of(e.interpolation, x.tail(m));
@@ -191,7 +204,8 @@ void FsiSolver::step_geometry_explicit(double t_new, double dt, Refactorise refa
   std::tie(trial, load) = trial_for(omega);
   const double residual = std::abs(trial.velocities[0] - omega);
   omega = trial.velocities[0];  // the structure's answer (0 when clamped at a stop)
-  finish(x0 + omega * x1, trial, load_of(e.interpolation, (x0 + omega * x1).tail(m)), residual);
+  const Eigen::VectorXd x = x0 + omega * x1;
+  finish(x, trial, load_of(e.interpolation, x.tail(m)), residual);
 }
 
 namespace {

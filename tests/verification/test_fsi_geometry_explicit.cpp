@@ -99,3 +99,32 @@ TEST(FsiGeometryExplicit, JointVelocitySolveIsTheAffineSplitsStep) {
     EXPECT_LT(joint.back().augmented_solves, split.back().augmented_solves * 3 / 4);
   }
 }
+
+// Where the leaflet leaves its stop (ω^n tiny, ω^{n+1} set by a large moment) the joint solve's ω
+// row must not be weighed by |ω^n| alone: weighed so, its rounding broke the GMRES tolerance in
+// the default study's 10° case as the closing pressure released the leaflet (t = 1.198 s). Over
+// the first cycle and the release of the second, with a protocol's time scheme and the bordered
+// solve, every step in flight solves once, every arrival on a stop twice, and no step more.
+TEST(FsiGeometryExplicit, JointSolveHoldsWhereTheLeafletLeavesItsStop) {
+  test_support::PaperFsiOptions o = test_support::with_protocol_time_defaults({});
+  o.block_deg = 10.0;
+  o.t_end = 1.3;
+  o.scheme = engine::CouplingScheme::geometry_explicit;
+  o.augmented_solve = engine::AugmentedSolve::bordered;
+  const auto s = test_support::run_paper_fsi(o);
+  int releases = 0, in_flight = 0;
+  for (std::size_t i = 2; i < s.size(); ++i) {
+    const long solves = s[i].augmented_solves - s[i - 1].augmented_solves;
+    const bool on_stop = [](double theta) { return theta == 10.0 || theta == 90.0; }(s[i].theta_deg);
+    const bool was_on_stop = s[i - 1].theta_deg == 10.0 || s[i - 1].theta_deg == 90.0;
+    EXPECT_LE(solves, 2) << "t = " << s[i].t;
+    if (!on_stop && !was_on_stop && s[i - 2].theta_deg != s[i - 1].theta_deg) {
+      ++in_flight;
+      EXPECT_EQ(solves, 1) << "t = " << s[i].t;
+    }
+    releases += was_on_stop && !on_stop && s[i - 1].t > 0.85;
+  }
+  std::printf("%d steps in flight, %d release(s) in the second cycle\n", in_flight, releases);
+  EXPECT_GE(releases, 1);  // the closing release of the second cycle (about t = 1.2 s)
+  EXPECT_GT(in_flight, 200);
+}
