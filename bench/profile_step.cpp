@@ -4,7 +4,10 @@
 // steps (the leaflet moves in steps 21..150 of the opening, and rests on its stop from about 155).
 // "fluid" profiles the tube without valve instead: the fluid-only step an FSI step is held to.
 // Outside valgrind the client requests do nothing and the program just prints the step times.
+// The time schemes: euler = the engine's default (Euler, the transient SUPG τ), bdf2 = a protocol's
+// (BDF2 for fluid and leaflet, the steady τ).
 // Usage: profile_step [n=32] [monolithic|bordered|fluid] [implicit|explicit] [first=41] [count=10]
+//                     [euler|bdf2]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -31,9 +34,12 @@ int main(int argc, char** argv) {
   const std::string scheme = argc > 3 ? argv[3] : "implicit";
   const int first = argc > 4 ? std::atoi(argv[4]) : 41;
   const int count = argc > 5 ? std::atoi(argv[5]) : 10;
+  const std::string time = argc > 6 ? argv[6] : "euler";
   if (n < 2 || first < 1 || count < 1 || (solve != "monolithic" && solve != "bordered" && solve != "fluid") ||
-      (scheme != "implicit" && scheme != "explicit")) {
-    std::fprintf(stderr, "usage: profile_step [n=32] [monolithic|bordered|fluid] [implicit|explicit] [first=41] [count=10]\n");
+      (scheme != "implicit" && scheme != "explicit") || (time != "euler" && time != "bdf2")) {
+    std::fprintf(stderr,
+                 "usage: profile_step [n=32] [monolithic|bordered|fluid] [implicit|explicit] [first=41] [count=10] "
+                 "[euler|bdf2]\n");
     return 2;
   }
   ChannelMeshParams mp;
@@ -41,17 +47,22 @@ int main(int argc, char** argv) {
   const Mesh mesh = make_half_channel(mp);
   ChannelBoundaryOptions bc;
   bc.inlet_pressure = PaperPulse{};
-  FluidSolver fluid(mesh, FluidParams{}, channel_boundaries(bc));
+  const TimeScheme time_scheme = time == "bdf2" ? TimeScheme::bdf2 : TimeScheme::euler;
+  FluidParams fp;
+  fp.time_scheme = time_scheme;
+  fp.supg_time_scale = time_scheme == TimeScheme::euler;
+  FluidSolver fluid(mesh, fp, channel_boundaries(bc));
   RigidLeafletParams lp;
   lp.block_deg = 45;
+  lp.time_scheme = time_scheme;
   RigidLeaflet leaflet(lp);
   FsiParams params;
   params.scheme = scheme == "explicit" ? CouplingScheme::geometry_explicit : CouplingScheme::implicit;
   params.augmented_solve = solve == "bordered" ? AugmentedSolve::bordered : AugmentedSolve::monolithic;
   FsiSolver fsi(fluid, leaflet, params);
   const double dt = 1e-3;
-  std::printf("h = 1/%d (%d vertices), %s, %s, profiled steps %d..%d\n", n, mesh.num_vertices(), solve.c_str(),
-              scheme.c_str(), first, first + count - 1);
+  std::printf("h = 1/%d (%d vertices), %s, %s, %s, profiled steps %d..%d\n", n, mesh.num_vertices(), solve.c_str(),
+              scheme.c_str(), time.c_str(), first, first + count - 1);
   for (int k = 1; k < first + count; ++k) {
     if (k == first) CALLGRIND_START_INSTRUMENTATION;
     const auto start = std::chrono::steady_clock::now();

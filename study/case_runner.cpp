@@ -1,5 +1,6 @@
 #include "study/case_runner.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "contract/case_status.hpp"
 #include "contract/csv.hpp"
 #include "study/case_indices.hpp"
+#include "study/config_rules.hpp"
 #include "study/cycle_period.hpp"
 #include "study/cycle_watch.hpp"
 #include "study/code_version.hpp"
@@ -230,7 +232,15 @@ std::vector<std::size_t> cases_to_run(const std::vector<CaseJob>& jobs,
           moved->string());
     run.push_back(j);
   }
+  std::stable_sort(run.begin(), run.end(), [&](std::size_t a, std::size_t b) {
+    return expected_work(jobs[a].spec.config) > expected_work(jobs[b].spec.config);
+  });
   return run;
+}
+
+double expected_work(const CaseConfig& config) {
+  const double steps = config.time.mode == TimeMode::steady ? 1.0 : config.time.t_end / config.time.dt;
+  return std::pow(detail::estimated_triangles(config), 1.25) * steps;
 }
 
 CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress) {

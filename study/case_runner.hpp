@@ -55,10 +55,15 @@ bool case_is_complete(const CaseJob& job);
 std::optional<std::filesystem::path> set_aside_superseded(const CaseJob& job);
 inline constexpr const char* kSupersededFolder = "superseded";
 
-// The indices of the jobs a run must compute, in order: a complete case is skipped, a superseded
-// one set aside first (set_aside_superseded); `say` gets one line for each.
+// The indices of the jobs a run must compute, in the order they start: a complete case is skipped,
+// a superseded one set aside first (set_aside_superseded); `say` gets one line for each. The
+// largest expected work starts first (expected_work; equal work keeps the protocol's order), so
+// that a long case does not start last and run alone while the other workers idle.
 std::vector<std::size_t> cases_to_run(const std::vector<CaseJob>& jobs,
                                       const std::function<void(const std::string&)>& say);
+// A case's expected cost, for the start order only: cells^1.25 (a step's measured growth with
+// the mesh, docs/performance.md "Cost growth") times its most time steps (1 for a steady case).
+double expected_work(const CaseConfig& config);
 
 using ProgressSink = std::function<void(const CaseProgress&)>;
 CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress = {});
