@@ -207,41 +207,35 @@ Eigen::VectorXd ConstrainedSolver::solve_augmented_with_scalar(const Eigen::Vect
   eliminate();
   Eigen::VectorXd& last = last_solutions_[2];
   Eigen::VectorXd x = params_.warm_start && last.size() == n + 1 ? last : Eigen::VectorXd();
-  const Eigen::VectorXd guess = x;
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    if (attempt == 1) x = guess;
-    const KrylovResult r = gmres(bordered, b, x, preconditioner, params_.krylov_tolerance,
-                                 params_.max_krylov_iterations, x.size() == n + 1);
-    ++counts_.krylov_solves;
-    counts_.krylov_iterations += r.iterations;
-    if (r.converged) break;
-    if (attempt == 1)
-      throw LinearSolverError("augmented solve with a scalar: GMRES on fresh factors left the relative residual " +
-                              to_text(r.relative_residual));
-    refactorise_after_failure();
-    eliminate();
-  }
+  gmres_or_refresh(bordered, b, x, preconditioner, "augmented solve with a scalar", eliminate);
   last = x;
   counts_.solve_seconds += seconds_since(start);
   return x;
 }
 
-void ConstrainedSolver::solve_bordered(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
-  const auto preconditioner = [this](const Eigen::VectorXd& v, Eigen::VectorXd& z) { border_.apply(v, z); };
+void ConstrainedSolver::gmres_or_refresh(const LinearOperator& op, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                                         const Preconditioner& preconditioner, const char* what,
+                                         const std::function<void()>& after_refresh) {
   const Eigen::VectorXd guess = x;
   for (int attempt = 0; attempt < 2; ++attempt) {
     if (attempt == 1) x = guess;
-    const KrylovResult r = gmres(augmented_, rhs, x, preconditioner, params_.krylov_tolerance,
-                                 params_.max_krylov_iterations, x.size() == rhs.size());
+    const KrylovResult r = gmres(op, b, x, preconditioner, params_.krylov_tolerance, params_.max_krylov_iterations,
+                                 x.size() == b.size());
     ++counts_.krylov_solves;
     counts_.krylov_iterations += r.iterations;
     if (r.converged) return;
     if (attempt == 1)
-      throw LinearSolverError("bordered solve: GMRES on a fresh fluid factorisation left the relative residual " +
-                              std::to_string(r.relative_residual));
-    // The fluid block's factorisation is too old for this matrix: refresh it and the border.
+      throw LinearSolverError(std::string(what) + ": GMRES on fresh factors left the relative residual " +
+                              to_text(r.relative_residual));
+    // The factorisation is too old for this matrix: refresh it (and the border), then retry.
     refactorise_after_failure();
+    if (after_refresh) after_refresh();
   }
+}
+
+void ConstrainedSolver::solve_bordered(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
+  gmres_or_refresh([this](const Eigen::VectorXd& v, Eigen::VectorXd& y) { y.noalias() = augmented_ * v; }, rhs, x,
+                   [this](const Eigen::VectorXd& v, Eigen::VectorXd& z) { border_.apply(v, z); }, "bordered solve");
 }
 
 void ConstrainedSolver::solve_monolithic(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {

@@ -19,7 +19,9 @@
 //   otherwise GMRES preconditioned with the last factorisation solves it.
 #include <Eigen/Core>
 #include <array>
+#include <functional>
 
+#include "engine/fem/gmres.hpp"
 #include "engine/fem/umfpack_lu.hpp"
 #include "engine/immersed/bordered_preconditioner.hpp"
 #include "engine/fluid/fluid_solver.hpp"
@@ -103,6 +105,12 @@ class ConstrainedSolver {
   void solve_monolithic(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
   void precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;  // by the current factors
   void refactorise_after_failure();  // GMRES did not converge: fresh factors for this matrix
+  // GMRES from x (a warm start when it has b's size); if it fails, fresh factors
+  // (refactorise_after_failure, then after_refresh) and once more from the same start. Throws
+  // LinearSolverError naming `what` when that fails too.
+  void gmres_or_refresh(const LinearOperator& op, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                        const Preconditioner& preconditioner, const char* what,
+                        const std::function<void()>& after_refresh = {});
   std::array<Eigen::VectorXd, 3> last_solutions_;  // per sequence: the warm starts
   LinearSolverParams params_;
   AugmentedSolve method_;

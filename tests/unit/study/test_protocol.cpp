@@ -95,7 +95,7 @@ TEST(ShippedProtocol, StenosisGrades) {
     EXPECT_EQ(c.time.cycles, 8);  // the most: cycles until periodic within 2 %, the mean of the last two
     EXPECT_DOUBLE_EQ(c.time.periodicity, 0.02);
     EXPECT_EQ(c.time.average_cycles, 2);
-    EXPECT_DOUBLE_EQ(c.time.dt, 1e-3);
+    EXPECT_DOUBLE_EQ(c.time.dt, 2e-3);  // within 1.3 % of dt = 1e-3 (docs/performance.md)
     EXPECT_DOUBLE_EQ(c.time.t_end, 6.4);
     EXPECT_DOUBLE_EQ(c.mesh.h, 1.0 / 32.0);
     EXPECT_EQ(c.output.snapshot_times.front(), 2.67);  // the paper's Fig. 6
@@ -168,7 +168,7 @@ TEST(ShippedProtocol, TheSweepsRankTheGradesWithinEachSliceOfFlowAndAorta) {
 
 TEST(ShippedProtocol, RoundTripOfEveryCase) {
   int n = 0;
-  for (const char* file : {"stenosis_grades.json", "stenosis_grades_periodic.json", "block20_h64.json", "ci_quick.json",
+  for (const char* file : {"stenosis_grades.json", "stenosis_grades_h64.json", "stenosis_grades_periodic.json", "block20_h64.json", "ci_quick.json",
                            "fixed_leaflet_stokes.json", "ci_sweep.json", "validation_sweep.json",
                            "fixed_leaflet_refined.json", "fixed_leaflet_refined_ladder.json"}) {
     for (const auto& c : study::read_protocol(kProtocols / file).cases) {
@@ -180,7 +180,7 @@ TEST(ShippedProtocol, RoundTripOfEveryCase) {
       ++n;
     }
   }
-  EXPECT_EQ(n, 11 + 3 + 1 + 6 + 2 * 72 + 12 + 12);  // the validation sweep's 72 cases have their companions
+  EXPECT_EQ(n, 11 + 4 + 3 + 1 + 6 + 2 * 72 + 12 + 12);  // the validation sweep's 72 cases have their companions
 }
 
 // ---- resolution, merge, sweep ------------------------------------------------------------------
