@@ -24,6 +24,16 @@ struct PhaseSeconds {
   double coupling = 0;       // the whole coupled step (fluid + structure + coupling iterations)
 };
 
+// What the linear solvers did in one step, over the fluid block and (with a structure) the
+// augmented system: counts, not written to series.csv either (status.json sums them).
+struct SolverWork {
+  long factorisations = 0;     // LU factorisations (fluid block or augmented matrix), fallbacks included
+  long krylov_solves = 0;      // GMRES solves
+  long krylov_iterations = 0;  // their iterations
+  long krylov_fallbacks = 0;   // GMRES failed on the stale factors: refactorised and solved again
+  long column_solves = 0;      // bordered solve: sparse triangular solves for its Schur complement
+};
+
 // What one time step did. Structure fields are NaN (and contact 0) without a structure.
 struct StepRecord {
   long step = 0;
@@ -53,6 +63,7 @@ struct StepRecord {
   int coupling_iterations = 0;
   double multiplier_condition = 0;     // cond(K K^T) of the multiplier block
   PhaseSeconds seconds;                // not written to series.csv
+  SolverWork work;                     // nor this
 };
 
 struct SectionRecord {

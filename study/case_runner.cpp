@@ -40,15 +40,26 @@ using Clock = std::chrono::steady_clock;
 const char* const kCaseFiles[] = {"case.json", "status.json", "sections.csv", "axis.csv", "profiles.csv",
                                   "series.csv", "indices.json", "fields.pvd"};
 
+// What the steps of one process cost: wall time by phase and the linear solvers' work.
+struct StepTotals {
+  contract::PhaseSeconds seconds;
+  contract::SolverWork work;
+};
+
 json status_json(const CaseJob& job, CaseStatus status, const std::string& reason, double runtime, long steps,
-                 const contract::PhaseSeconds* phases = nullptr) {
+                 const StepTotals* totals = nullptr) {
   json j{{"schema_version", 1}, {"status", name(status)}, {"reason", reason}, {"runtime_s", runtime},
          {"steps", steps},      {"config_hash", case_hash(job.spec.resolved)}, {"code_version", code_version()}};
   // Where the time went, over the steps this process ran (a resumed case: since its restart).
-  if (phases)
-    j["phase_s"] = {{"assembly", phases->assembly},   {"factorisation", phases->factorisation},
-                    {"solve", phases->solve},         {"placement", phases->placement},
-                    {"steps", phases->coupling}};
+  if (totals) {
+    const contract::PhaseSeconds& p = totals->seconds;
+    j["phase_s"] = {{"assembly", p.assembly}, {"factorisation", p.factorisation}, {"solve", p.solve},
+                    {"placement", p.placement}, {"steps", p.coupling}};
+    const contract::SolverWork& w = totals->work;
+    j["solver"] = {{"factorisations", w.factorisations},       {"krylov_solves", w.krylov_solves},
+                   {"krylov_iterations", w.krylov_iterations}, {"krylov_fallbacks", w.krylov_fallbacks},
+                   {"column_solves", w.column_solves}};
+  }
   return j;
 }
 
@@ -81,11 +92,19 @@ class Watch final : public engine::Observer {
   }
   void on_step(const engine::StepView& step) override {
     const contract::PhaseSeconds& s = step.record.seconds;
-    phases_.assembly += s.assembly;
-    phases_.factorisation += s.factorisation;
-    phases_.solve += s.solve;
-    phases_.placement += s.placement;
-    phases_.coupling += s.coupling;
+    contract::PhaseSeconds& t = totals_.seconds;
+    t.assembly += s.assembly;
+    t.factorisation += s.factorisation;
+    t.solve += s.solve;
+    t.placement += s.placement;
+    t.coupling += s.coupling;
+    const contract::SolverWork& w = step.record.work;
+    contract::SolverWork& u = totals_.work;
+    u.factorisations += w.factorisations;
+    u.krylov_solves += w.krylov_solves;
+    u.krylov_iterations += w.krylov_iterations;
+    u.krylov_fallbacks += w.krylov_fallbacks;
+    u.column_solves += w.column_solves;
     const long n = step.record.step;
     const double time = step.record.t;
     const double elapsed = seconds();
@@ -104,7 +123,7 @@ class Watch final : public engine::Observer {
     previous_ = state[0];
   }
   double runtime() const { return previous_ + seconds(); }
-  const contract::PhaseSeconds& phases() const { return phases_; }
+  const StepTotals& totals() const { return totals_; }
 
  private:
   double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
@@ -115,7 +134,7 @@ class Watch final : public engine::Observer {
   double previous_ = 0.0;
   Clock::time_point start_ = Clock::now();
   double next_ = 0.0;
-  contract::PhaseSeconds phases_;  // summed over the steps of this process
+  StepTotals totals_;  // summed over the steps of this process
 };
 
 // The steps of the cycles the indices average: from t_end - average_cycles T (inclusive) to the
@@ -132,7 +151,7 @@ long first_recorded_step(const CaseConfig& config) {
 
 // Runs the case's computation into its folder; returns the steps done.
 long compute(const CaseJob& job, const ProgressSink& progress, bool resume, double& runtime,
-             contract::PhaseSeconds& phases) {
+             StepTotals& totals) {
   const CaseConfig& config = job.spec.config;
   const engine::CaseInput input = to_case_input(config, job.folder);
   const long cycle_steps = config.time.periodicity > 0 ? std::lround(inlet_period(config) / config.time.dt) : 0;
@@ -145,7 +164,7 @@ long compute(const CaseJob& job, const ProgressSink& progress, bool resume, doub
   try {
     const engine::RunSummary summary = engine::run(input, {&sections, &cycles, &watch}, checkpoint);
     runtime = watch.runtime();
-    phases = watch.phases();
+    totals = watch.totals();
     return summary.last_step;
   } catch (const engine::InvalidInput& e) {
     runtime = watch.runtime();
@@ -258,7 +277,7 @@ CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress) {
                          status->value("code_version", "") == code_version() &&
                          fs::exists(job.folder / "checkpoint.bin") && job.spec.config.time.mode == TimeMode::transient;
   double runtime = 0;
-  contract::PhaseSeconds phases;
+  StepTotals totals;
   try {
     if (!resumable) {
       clear_case_folder(job.folder);
@@ -273,7 +292,7 @@ CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress) {
     outcome.resumed = resumable;
     if (job.spec.config.valve.mode == ValveMode::none)
       throw std::runtime_error("valve.mode = \"none\": the study runner computes the indices of valve cases only");
-    outcome.steps = compute(job, progress, resumable, runtime, phases);
+    outcome.steps = compute(job, progress, resumable, runtime, totals);
     const contract::CsvTable sections = contract::read_csv(job.folder / "sections.csv");
     const contract::CsvTable series = contract::read_csv(job.folder / "series.csv");
     const CaseConfig& config = job.spec.config;
@@ -310,7 +329,7 @@ CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress) {
     fs::remove(job.folder / "checkpoint.bin");
     outcome.runtime_s = runtime;
     write_json_atomically(job.folder / "status.json",
-                          status_json(job, CaseStatus::complete, "", runtime, outcome.steps, &phases));
+                          status_json(job, CaseStatus::complete, "", runtime, outcome.steps, &totals));
     outcome.complete = true;  // only once its status says so
   } catch (const std::bad_alloc&) {
     const int limit = job.spec.config.limits.memory_mb;

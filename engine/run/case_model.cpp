@@ -107,7 +107,32 @@ StepRecord CaseModel::record(long n, double t) {
   r.seconds.coupling = step_seconds_;
   phase_mark_ = p;
   step_seconds_ = 0;
+  const contract::SolverWork w = work_totals();
+  r.work.factorisations = w.factorisations - work_mark_.factorisations;
+  r.work.krylov_solves = w.krylov_solves - work_mark_.krylov_solves;
+  r.work.krylov_iterations = w.krylov_iterations - work_mark_.krylov_iterations;
+  r.work.krylov_fallbacks = w.krylov_fallbacks - work_mark_.krylov_fallbacks;
+  r.work.column_solves = w.column_solves - work_mark_.column_solves;
+  work_mark_ = w;
   return r;
+}
+
+contract::SolverWork CaseModel::work_totals() const {
+  const SolverCounts& f = fluid_->solver_counts();
+  contract::SolverWork w;
+  w.factorisations = f.factorisations;
+  w.krylov_solves = f.krylov_solves;
+  w.krylov_iterations = f.krylov_iterations;
+  w.krylov_fallbacks = f.krylov_fallbacks;
+  if (fsi_) {
+    const ConstrainedSolverCounts& c = fsi_->linear_solver_counts();
+    w.factorisations += c.factorisations;
+    w.krylov_solves += c.krylov_solves;
+    w.krylov_iterations += c.krylov_iterations;
+    w.krylov_fallbacks += c.krylov_fallbacks;
+    w.column_solves += c.column_solves;
+  }
+  return w;
 }
 
 contract::PhaseSeconds CaseModel::phase_totals() const {

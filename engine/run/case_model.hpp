@@ -60,6 +60,8 @@ class CaseModel {
   double previous_structure_energy_ = 0;           // E_s of the last record (its rate)
   contract::PhaseSeconds phase_totals() const;     // since the start, over fluid and coupling
   contract::PhaseSeconds phase_mark_;              // phase_totals() at the last record
+  contract::SolverWork work_totals() const;        // since the start, fluid block and augmented solves
+  contract::SolverWork work_mark_;                 // work_totals() at the last record
   double step_seconds_ = 0;                        // wall time of the last step or solve
 };
 

@@ -168,7 +168,7 @@ TEST(ShippedProtocol, TheSweepsRankTheGradesWithinEachSliceOfFlowAndAorta) {
 
 TEST(ShippedProtocol, RoundTripOfEveryCase) {
   int n = 0;
-  for (const char* file : {"stenosis_grades.json", "stenosis_grades_h64.json", "stenosis_grades_periodic.json", "block20_h64.json", "ci_quick.json",
+  for (const char* file : {"stenosis_grades.json", "stenosis_grades_h16.json", "stenosis_grades_h64.json", "stenosis_grades_periodic.json", "block20_h64.json", "ci_quick.json",
                            "fixed_leaflet_stokes.json", "ci_sweep.json", "validation_sweep.json",
                            "fixed_leaflet_refined.json", "fixed_leaflet_refined_ladder.json"}) {
     for (const auto& c : study::read_protocol(kProtocols / file).cases) {
@@ -180,7 +180,7 @@ TEST(ShippedProtocol, RoundTripOfEveryCase) {
       ++n;
     }
   }
-  EXPECT_EQ(n, 11 + 4 + 3 + 1 + 6 + 2 * 72 + 12 + 12);  // the validation sweep's 72 cases have their companions
+  EXPECT_EQ(n, 11 + 4 + 4 + 3 + 1 + 6 + 2 * 72 + 12 + 12);  // the validation sweep's 72 cases have their companions
 }
 
 // ---- resolution, merge, sweep ------------------------------------------------------------------
