@@ -38,7 +38,7 @@ struct Ordering {
 
 void report(const char* mesh_name, const Mesh& mesh, const SparseMatrix& a, const Eigen::VectorXd& b, int repeats) {
   const Ordering orderings[] = {
-      {"symmetric, AMD (the engine's)", UMFPACK_STRATEGY_SYMMETRIC, UMFPACK_ORDERING_AMD},
+      {"symmetric, AMD (the engine's: UMFPACK's default ordering)", UMFPACK_STRATEGY_SYMMETRIC, UMFPACK_ORDERING_AMD},
       {"symmetric, CHOLMOD (AMD, then METIS if it fills much)", UMFPACK_STRATEGY_SYMMETRIC, UMFPACK_ORDERING_CHOLMOD},
       {"symmetric, METIS", UMFPACK_STRATEGY_SYMMETRIC, UMFPACK_ORDERING_METIS},
       {"unsymmetric, COLAMD", UMFPACK_STRATEGY_UNSYMMETRIC, UMFPACK_ORDERING_AMD},
