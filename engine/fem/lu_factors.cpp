@@ -5,6 +5,7 @@ extern "C" {
 }
 #include <umfpack.h>
 
+#include <algorithm>
 #include <string>
 
 #include "engine/common/errors.hpp"
@@ -46,22 +47,59 @@ LuFactors::LuFactors(const UmfpackLu& lu) {
   work_.assign(n, 0.0);
 }
 
-SparseVector LuFactors::solve(SparseMatrix& factor, int pivot, double scale) {
+namespace {
+
+bool same_pattern(const SparseMatrix& a, const SparseMatrix& b) {
+  return a.rows() == b.rows() && a.nonZeros() == b.nonZeros() &&
+         std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.cols() + 1, b.outerIndexPtr()) &&
+         std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
+}
+
+}  // namespace
+
+void LuFactors::take_reaches_if_same_pattern(LuFactors& previous) {
+  if (same_pattern(lower_, previous.lower_)) lower_reaches_ = std::move(previous.lower_reaches_);
+  if (same_pattern(upper_transposed_, previous.upper_transposed_)) upper_reaches_ = std::move(previous.upper_reaches_);
+}
+
+SparseVector LuFactors::solve(SparseMatrix& factor, Reaches& reaches, int pivot, double scale) {
   const int n = size();
-  cs_di g{static_cast<int>(factor.nonZeros()), n, n, factor.outerIndexPtr(), factor.innerIndexPtr(), factor.valuePtr(), -1};
-  int unit_p[2] = {0, 1}, unit_i[1] = {pivot};
-  double unit_x[1] = {scale};
-  const cs_di b{1, n, 1, unit_p, unit_i, unit_x, -1};
-  const int top = cs_di_spsolve(&g, &b, 0, reach_.data(), work_.data(), nullptr, 1);
+  const int* gp = factor.outerIndexPtr();
+  const int* gi = factor.innerIndexPtr();
+  const double* gx = factor.valuePtr();
   SparseVector v;
-  v.index.assign(reach_.begin() + top, reach_.begin() + n);
+  if (const auto found = reaches.find(pivot); found != reaches.end()) {
+    // cs_spsolve's numeric part (lower triangular, diagonal first in each column) on the
+    // reach found for this pattern before: the same operations in the same order.
+    ++reused_reaches_;
+    v.index = found->second;
+    for (int j : v.index) work_[j] = 0.0;
+    work_[pivot] = scale;
+    for (int j : v.index) {
+      work_[j] /= gx[gp[j]];
+      const double xj = work_[j];
+      for (int p = gp[j] + 1; p < gp[j + 1]; ++p) work_[gi[p]] -= gx[p] * xj;
+    }
+  } else {
+    cs_di g{static_cast<int>(factor.nonZeros()), n, n, factor.outerIndexPtr(), factor.innerIndexPtr(), factor.valuePtr(), -1};
+    int unit_p[2] = {0, 1}, unit_i[1] = {pivot};
+    double unit_x[1] = {scale};
+    const cs_di b{1, n, 1, unit_p, unit_i, unit_x, -1};
+    const int top = cs_di_spsolve(&g, &b, 0, reach_.data(), work_.data(), nullptr, 1);
+    v.index.assign(reach_.begin() + top, reach_.begin() + n);
+    reaches.emplace(pivot, v.index);
+  }
   v.value.reserve(v.index.size());
   for (int i : v.index) v.value.push_back(work_[i]);
   return v;
 }
 
-SparseVector LuFactors::lower_column(int row) { return solve(lower_, pivot_of_row_.at(row), row_scale_[row]); }
+SparseVector LuFactors::lower_column(int row) {
+  return solve(lower_, lower_reaches_, pivot_of_row_.at(row), row_scale_[row]);
+}
 
-SparseVector LuFactors::upper_row(int column) { return solve(upper_transposed_, pivot_of_column_.at(column), 1.0); }
+SparseVector LuFactors::upper_row(int column) {
+  return solve(upper_transposed_, upper_reaches_, pivot_of_column_.at(column), 1.0);
+}
 
 }  // namespace engine

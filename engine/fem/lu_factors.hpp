@@ -4,6 +4,7 @@
 // only the entries the unit vector reaches in the factor's graph, not all n. They give the few
 // rows and columns of A^{-1} a small border needs (bordered_preconditioner.hpp):
 //   A^{-1} = Q U^{-1} L^{-1} P R,  so  e_c^T A^{-1} e_r = upper_row(c) . lower_column(r).
+#include <unordered_map>
 #include <vector>
 
 #include "engine/fem/block_pattern.hpp"
@@ -31,15 +32,25 @@ class LuFactors {
   SparseVector upper_row(int column);
   int size() const { return static_cast<int>(pivot_of_row_.size()); }
   long entries() const { return lower_.nonZeros() + upper_transposed_.nonZeros(); }
+  // A factor with the same pattern as `previous`'s (the symbolic analysis reused and the same
+  // pivots: 8 of 9 refactorisations in the FSI bench's moving steps) reaches the same entries
+  // from the same unit vector: its reaches, cached per pivot, are taken over, L's and U's each on
+  // its own, and the later solves skip their depth-first search. The arithmetic is unchanged (the
+  // same operations on the same entries in the same order).
+  void take_reaches_if_same_pattern(LuFactors& previous);
+  long reused_reaches() const { return reused_reaches_; }  // solves that skipped their search
 
  private:
-  SparseVector solve(SparseMatrix& factor, int pivot, double scale);
+  using Reaches = std::unordered_map<int, std::vector<int>>;  // pivot -> the entries it reaches, in order
+  SparseVector solve(SparseMatrix& factor, Reaches& reaches, int pivot, double scale);
   SparseMatrix lower_;             // L, unit diagonal first in each column
   SparseMatrix upper_transposed_;  // U^T, lower triangular, diagonal first in each column
   std::vector<int> pivot_of_row_, pivot_of_column_;  // P^{-1}, Q^{-1}
   std::vector<double> row_scale_;                    // R
   std::vector<int> reach_;                           // cs_spsolve's workspace (2 n)
   std::vector<double> work_;                         // and its dense values (n)
+  Reaches lower_reaches_, upper_reaches_;
+  long reused_reaches_ = 0;
 };
 
 }  // namespace engine

@@ -8,7 +8,9 @@ namespace engine {
 
 void BorderedPreconditioner::factorise_fluid(const SparseMatrix& fluid_matrix) {
   lu_.factorise(fluid_matrix);
-  factors_ = std::make_unique<LuFactors>(lu_);
+  auto factors = std::make_unique<LuFactors>(lu_);
+  if (factors_) factors->take_reaches_if_same_pattern(*factors_);
+  factors_ = std::move(factors);
   n_ = static_cast<int>(fluid_matrix.rows());
   lower_.clear();
   upper_.clear();

@@ -3,6 +3,8 @@
 // (unsymmetric, rows of very different scales: UMFPACK's row scaling R is exercised).
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "engine/fem/lu_factors.hpp"
 #include "engine/fluid/fluid_solver.hpp"
 #include "engine/mesh/structured_mesher.hpp"
@@ -75,6 +77,41 @@ TEST(LuFactors, SparseSolvesGiveTheEntriesOfTheInverse) {
   }
   std::printf("mean entries reached by L^{-1} e_r: %.0f of n = %d\n", reached, n);
   EXPECT_LT(reached, 0.5 * n);
+}
+
+// A refactorisation of another matrix of the same pattern (other values) keeps UMFPACK's symbolic
+// analysis: a factor whose pattern is the same takes over the reaches found on the old one and
+// skips the search. The vectors are those of factors
+// built afresh, bit for bit (the same operations in the same order).
+TEST(LuFactors, ARefactorisationOfTheSamePatternReusesTheReaches) {
+  Channel c;
+  UmfpackLu lu;
+  lu.factorise(c.fluid.matrix());
+  auto old_factors = std::make_unique<LuFactors>(lu);
+  const int n = old_factors->size();
+  std::vector<int> dofs;
+  for (int k = 0; k < 12; ++k) dofs.push_back((k * 7919) % n);
+  for (int dof : dofs) old_factors->lower_column(dof), old_factors->upper_row(dof);
+  EXPECT_EQ(old_factors->reused_reaches(), 0);
+
+  // Other values on the same pattern, near enough for UMFPACK to keep its pivots.
+  SparseMatrix next = c.fluid.matrix();
+  for (Eigen::Index k = 0; k < next.nonZeros(); ++k) next.valuePtr()[k] *= 1.0 + 1e-6 * double(k % 7);
+  lu.factorise(next);
+  ASSERT_EQ(lu.symbolic_analyses(), 1);
+  LuFactors fresh(lu), reusing(lu);
+  reusing.take_reaches_if_same_pattern(*old_factors);
+  for (int dof : dofs) {
+    const SparseVector a = fresh.lower_column(dof), b = reusing.lower_column(dof);
+    EXPECT_EQ(a.index, b.index) << dof;
+    EXPECT_EQ(a.value, b.value) << dof;
+    const SparseVector u = fresh.upper_row(dof), w = reusing.upper_row(dof);
+    EXPECT_EQ(u.index, w.index) << dof;
+    EXPECT_EQ(u.value, w.value) << dof;
+  }
+  EXPECT_EQ(fresh.reused_reaches(), 0);
+  // L keeps its pattern here (U does not, in this test: each factor is checked on its own).
+  EXPECT_GE(reusing.reused_reaches(), static_cast<long>(dofs.size()));
 }
 
 }  // namespace
