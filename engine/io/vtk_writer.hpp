@@ -45,6 +45,8 @@ class PvdCollection {
   // working directory) and made relative lexically (symbolic links are not resolved).
   // Throws InvalidInput for a non-finite time or a negative part.
   void add(double time, const std::filesystem::path& dataset, int part = 0);
+  // Writes the collection as it stands, possibly empty (add writes it after every entry).
+  void write() const;
   const std::filesystem::path& file() const { return file_; }
 
  private:
@@ -53,7 +55,6 @@ class PvdCollection {
     int part;
     std::string dataset;
   };
-  void write() const;
   std::filesystem::path file_;
   std::vector<Entry> entries_;
 };

@@ -47,6 +47,10 @@ void SnapshotWriter::on_step(const StepView& step) {
     write(step.record.step, step.record.t, step.fluid, step.surface);
 }
 
+void SnapshotWriter::on_end(RunEnd end) {
+  if (end == RunEnd::completed) collection_.write();
+}
+
 void SnapshotWriter::write(long n, double t, const FluidSolver& fluid, const SurfaceView* surface) {
   const std::vector<double> velocity = fluid.velocity_field();
   const Eigen::VectorXd pressure = fluid.pressure();

@@ -18,6 +18,9 @@ class SnapshotWriter final : public Observer {
   // (step 0 and the requested ones) whose files exist.
   void on_start(const RunStart& start) override;
   void on_step(const StepView& step) override;
+  // A completed run leaves fields.pvd even when it wrote no snapshot (a periodicity stop before
+  // the first requested time): an empty collection, not a missing file.
+  void on_end(RunEnd end) override;
 
  private:
   void write(long n, double t, const FluidSolver& fluid, const SurfaceView* surface);

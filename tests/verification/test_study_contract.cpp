@@ -384,6 +384,10 @@ TEST(StudyPeriodicity, ACaseStopsAtTheFirstCycleThatAgreesWithTheOneBefore) {
       EXPECT_EQ(cycles, 4);
     }
     EXPECT_NEAR(indices.at("last_cycle").at("end").get<double>(), 0.1 * cycles, 1e-9);
+    // A stop before the snapshot times (those of the last of the `cycles` cycles) leaves an
+    // empty fields.pvd, so the case is complete: a rerun skips it, the report reads it.
+    EXPECT_TRUE(fs::exists(folder / "fields.pvd"));
+    EXPECT_TRUE(case_is_complete({spec, folder}));
     fs::remove_all(folder);
   }
 }

@@ -2,6 +2,7 @@
 // with the JSON path it must name (docs/protocols.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -98,7 +99,11 @@ TEST(ShippedProtocol, StenosisGrades) {
     EXPECT_DOUBLE_EQ(c.time.dt, 2e-3);  // within 1.3 % of dt = 1e-3 (docs/performance.md)
     EXPECT_DOUBLE_EQ(c.time.t_end, 6.4);
     EXPECT_DOUBLE_EQ(c.mesh.h, 1.0 / 32.0);
-    EXPECT_EQ(c.output.snapshot_times.front(), 2.67);  // the paper's Fig. 6
+    // Peak opening, closed valve and end of every cycle from the third (a case may stop there),
+    // and the paper's Fig. 6
+    EXPECT_EQ(c.output.snapshot_times.front(), 1.85);
+    EXPECT_NE(std::find(c.output.snapshot_times.begin(), c.output.snapshot_times.end(), 2.67),
+              c.output.snapshot_times.end());
     EXPECT_EQ(c.output.snapshot_times.back(), 6.4);
     EXPECT_DOUBLE_EQ(c.valve.hinge_y, 1.0);  // the sinus starts at the hinge: wall height 1 there
     EXPECT_EQ(c.geometry.sinus, i == 3);
