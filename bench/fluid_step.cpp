@@ -12,22 +12,18 @@
 #include <cstdlib>
 #include <vector>
 
+#include "bench/bench_timing.hpp"
 #include "engine/fluid/fluid_solver.hpp"
 #include "engine/fluid/pressure_pulse.hpp"
 #include "engine/mesh/structured_mesher.hpp"
 #include "engine/run/channel_flow.hpp"
 
 using namespace engine;
-using Clock = std::chrono::steady_clock;
+using bench::Clock;
+using bench::median;
+using bench::seconds;
 
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
 // UMFPACK alone on a copy of the step's matrix, with the solver's own settings (symmetric
 // strategy, symbolic analysis done once): median of numeric factorisation + one solve.

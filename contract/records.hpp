@@ -34,6 +34,40 @@ struct SolverWork {
   long column_solves = 0;      // bordered solve: sparse triangular solves for its Schur complement
 };
 
+// Field by field: totals over steps, and a step as the difference of two totals.
+inline PhaseSeconds& operator+=(PhaseSeconds& a, const PhaseSeconds& b) {
+  a.assembly += b.assembly;
+  a.factorisation += b.factorisation;
+  a.solve += b.solve;
+  a.placement += b.placement;
+  a.coupling += b.coupling;
+  return a;
+}
+inline PhaseSeconds operator-(PhaseSeconds a, const PhaseSeconds& b) {
+  a.assembly -= b.assembly;
+  a.factorisation -= b.factorisation;
+  a.solve -= b.solve;
+  a.placement -= b.placement;
+  a.coupling -= b.coupling;
+  return a;
+}
+inline SolverWork& operator+=(SolverWork& a, const SolverWork& b) {
+  a.factorisations += b.factorisations;
+  a.krylov_solves += b.krylov_solves;
+  a.krylov_iterations += b.krylov_iterations;
+  a.krylov_fallbacks += b.krylov_fallbacks;
+  a.column_solves += b.column_solves;
+  return a;
+}
+inline SolverWork operator-(SolverWork a, const SolverWork& b) {
+  a.factorisations -= b.factorisations;
+  a.krylov_solves -= b.krylov_solves;
+  a.krylov_iterations -= b.krylov_iterations;
+  a.krylov_fallbacks -= b.krylov_fallbacks;
+  a.column_solves -= b.column_solves;
+  return a;
+}
+
 // What one time step did. Structure fields are NaN (and contact 0) without a structure.
 struct StepRecord {
   long step = 0;

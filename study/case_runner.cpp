@@ -91,20 +91,8 @@ class Watch final : public engine::Observer {
     start_ = Clock::now();
   }
   void on_step(const engine::StepView& step) override {
-    const contract::PhaseSeconds& s = step.record.seconds;
-    contract::PhaseSeconds& t = totals_.seconds;
-    t.assembly += s.assembly;
-    t.factorisation += s.factorisation;
-    t.solve += s.solve;
-    t.placement += s.placement;
-    t.coupling += s.coupling;
-    const contract::SolverWork& w = step.record.work;
-    contract::SolverWork& u = totals_.work;
-    u.factorisations += w.factorisations;
-    u.krylov_solves += w.krylov_solves;
-    u.krylov_iterations += w.krylov_iterations;
-    u.krylov_fallbacks += w.krylov_fallbacks;
-    u.column_solves += w.column_solves;
+    totals_.seconds += step.record.seconds;
+    totals_.work += step.record.work;
     const long n = step.record.step;
     const double time = step.record.t;
     const double elapsed = seconds();

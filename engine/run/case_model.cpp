@@ -100,37 +100,29 @@ StepRecord CaseModel::record(long n, double t) {
     }
   }
   const contract::PhaseSeconds p = phase_totals();
-  r.seconds.assembly = p.assembly - phase_mark_.assembly;
-  r.seconds.factorisation = p.factorisation - phase_mark_.factorisation;
-  r.seconds.solve = p.solve - phase_mark_.solve;
-  r.seconds.placement = p.placement - phase_mark_.placement;
-  r.seconds.coupling = step_seconds_;
+  r.seconds = p - phase_mark_;
+  r.seconds.coupling = step_seconds_;  // not a total: the step's own
   phase_mark_ = p;
   step_seconds_ = 0;
   const contract::SolverWork w = work_totals();
-  r.work.factorisations = w.factorisations - work_mark_.factorisations;
-  r.work.krylov_solves = w.krylov_solves - work_mark_.krylov_solves;
-  r.work.krylov_iterations = w.krylov_iterations - work_mark_.krylov_iterations;
-  r.work.krylov_fallbacks = w.krylov_fallbacks - work_mark_.krylov_fallbacks;
-  r.work.column_solves = w.column_solves - work_mark_.column_solves;
+  r.work = w - work_mark_;
   work_mark_ = w;
   return r;
 }
 
 contract::SolverWork CaseModel::work_totals() const {
   const SolverCounts& f = fluid_->solver_counts();
-  contract::SolverWork w;
-  w.factorisations = f.factorisations;
-  w.krylov_solves = f.krylov_solves;
-  w.krylov_iterations = f.krylov_iterations;
-  w.krylov_fallbacks = f.krylov_fallbacks;
+  contract::SolverWork w{.factorisations = f.factorisations,
+                         .krylov_solves = f.krylov_solves,
+                         .krylov_iterations = f.krylov_iterations,
+                         .krylov_fallbacks = f.krylov_fallbacks};
   if (fsi_) {
     const ConstrainedSolverCounts& c = fsi_->linear_solver_counts();
-    w.factorisations += c.factorisations;
-    w.krylov_solves += c.krylov_solves;
-    w.krylov_iterations += c.krylov_iterations;
-    w.krylov_fallbacks += c.krylov_fallbacks;
-    w.column_solves += c.column_solves;
+    w += {.factorisations = c.factorisations,
+          .krylov_solves = c.krylov_solves,
+          .krylov_iterations = c.krylov_iterations,
+          .krylov_fallbacks = c.krylov_fallbacks,
+          .column_solves = c.column_solves};
   }
   return w;
 }

@@ -145,8 +145,8 @@ void FsiSolver::step_geometry_explicit(double t_new, double dt, Refactorise refa
   const std::optional<AffineAnswer> answer = params_.joint_velocity_solve && omega_n.size() == 1 && omega_n[0] != 0.0
                                                  ? structure_.affine_answer(t_new, dt)
                                                  : std::nullopt;
+  const Eigen::Index unknowns = step_rhs.size();
   if (answer) {
-    const Eigen::Index unknowns = step_rhs.size();
     // ω^{n+1}'s size, for the weight of its row, with a floor of 0.1 rad/s (the leaflet swings at
     // 1-20 rad/s): where it leaves a stop or turns, ω is 1e-4 rad/s, and a row weighed by that much
     // (1e8 against the fluid's) stalled GMRES at 1e-9 (FsiGeometryExplicit.JointSolveHoldsWhereTheLeafletLeavesItsStop).
@@ -161,7 +161,6 @@ void FsiSolver::step_geometry_explicit(double t_new, double dt, Refactorise refa
     }
   }
   if (answer && joint.size() > 0) {
-    const Eigen::Index unknowns = step_rhs.size();
     const double omega = joint[unknowns];
     Eigen::VectorXd x = joint.head(unknowns);
     const StructureLoad load = load_of(e.interpolation, x.tail(m));
