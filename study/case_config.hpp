@@ -33,11 +33,16 @@ struct MeshConfig {
 // The SUPG parameter τ: with the time scale 2/dt (the usual transient τ) or without it.
 enum class SupgTauKind { transient, steady };
 
+// What the pressure stabilisation penalises: grad p (full, Brezzi–Pitkäranta) or grad p minus its
+// lagged projection (projected; engine::PressureStabilisationForm).
+enum class PressureStabilisationKind { full, projected };
+
 struct FluidConfig {
   double rho{}, eta{};  // [g/cm^3], [P]
   bool convection{}, supg{};
   SupgTauKind supg_tau{};
   double pressure_stabilisation{};  // Brezzi–Pitkäranta alpha [1]
+  PressureStabilisationKind pressure_stabilisation_form{};
   int refactorisation_interval{};   // LU every k steps (1 = every step)
   int refactorise_above_iterations{};  // 0: the schedule; n: LU when GMRES needs more than n per solve
   bool operator==(const FluidConfig&) const = default;

@@ -162,6 +162,12 @@ std::vector<Parameter> build_schema() {
       number(&C::fluid, &FluidConfig::pressure_stabilisation,
              {"fluid.pressure_stabilisation", 0.01, "[1e-6, inf)", "1",
               "Brezzi–Pitkäranta α (P1/P1 needs it: without it the matrix is singular; 1e-300 is, for UMFPACK)"}),
+      choice(&C::fluid, &FluidConfig::pressure_stabilisation_form,
+             {{"full", PressureStabilisationKind::full}, {"projected", PressureStabilisationKind::projected}},
+             {"fluid.pressure_stabilisation_form", "full", "", "",
+              "what the pressure stabilisation penalises: grad p (full: Brezzi–Pitkäranta, the paper's) or grad p minus "
+              "its projection onto continuous P1, lagged by a step (projected: Codina & Blasco 1997; a smooth pressure "
+              "is not penalised; docs/numerics.md)"}),
       integer(&C::fluid, &FluidConfig::refactorisation_interval,
               {"fluid.refactorisation_interval", 10, "[1, inf)", "steps", "LU factorisation every k steps, GMRES on it in between (with fluid.refactorise_above_iterations: the most steps on one factorisation)"}),
       integer(&C::fluid, &FluidConfig::refactorise_above_iterations,

@@ -55,6 +55,9 @@ engine::FluidParams fluid_of(const CaseConfig& c) {
   p.supg_time_scale = c.fluid.supg_tau == SupgTauKind::transient;
   p.time_scheme = c.time.integrator == TimeIntegratorKind::bdf2 ? engine::TimeScheme::bdf2 : engine::TimeScheme::euler;
   p.pressure_stabilisation = c.fluid.pressure_stabilisation;
+  p.pressure_stabilisation_form = c.fluid.pressure_stabilisation_form == PressureStabilisationKind::projected
+                                      ? engine::PressureStabilisationForm::projected
+                                      : engine::PressureStabilisationForm::full;
   p.linear_solver.refactorisation_interval = c.fluid.refactorisation_interval;
   p.linear_solver.refactorise_above_iterations = c.fluid.refactorise_above_iterations;
   return p;

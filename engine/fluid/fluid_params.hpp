@@ -34,6 +34,13 @@ struct LinearSolverParams {
   bool warm_start = true;
 };
 
+// What the pressure stabilisation penalises (docs/numerics.md, "Pressure stabilisation"):
+//   full       grad p itself (Brezzi–Pitkäranta): inconsistent, a linear pressure sees S != 0;
+//   projected  grad p - xi, xi the lumped L2 projection of the previous step's grad p onto
+//              continuous P1 (Codina & Blasco 1997, lagged): a smooth pressure sees S -> 0. The
+//              matrix is the same; xi enters the continuity rows' right-hand side.
+enum class PressureStabilisationForm { full, projected };
+
 struct FluidParams {
   double rho = 1.0;    // density [g/cm^3]
   double eta = 0.03;   // dynamic viscosity [P = g/(cm s)]
@@ -46,6 +53,7 @@ struct FluidParams {
   TimeScheme time_scheme = TimeScheme::euler;
   // Brezzi–Pitkäranta pressure stabilisation S(p, q) = alpha sum_K h_K^2/eta (grad p, grad q)_K.
   double pressure_stabilisation = 0.01;
+  PressureStabilisationForm pressure_stabilisation_form = PressureStabilisationForm::full;
   // A step whose max |u| exceeds this is a blow-up [cm/s] (1e4 cm/s = 100 m/s: not blood flow).
   double blowup_velocity = 1.0e4;
   LinearSolverParams linear_solver;

@@ -41,7 +41,48 @@ FluidSolver::FluidSolver(const Mesh& mesh, const FluidParams& params, std::vecto
   state_ = Eigen::VectorXd::Zero(pattern_.size());
   previous_state_ = Eigen::VectorXd::Zero(pattern_.size());
   rhs_ = Eigen::VectorXd::Zero(pattern_.size());
+  projected_gradient_ = Eigen::VectorXd::Zero(2 * mesh_.num_vertices());
   build_dirichlet_dofs();
+}
+
+void FluidSolver::exclude_from_pressure_projection(std::vector<char> triangles) {
+  if (!triangles.empty() && static_cast<int>(triangles.size()) != mesh_.num_triangles())
+    throw InvalidInput("pressure projection exclusion size", std::to_string(triangles.size()),
+                       "expected one flag per triangle (" + std::to_string(mesh_.num_triangles()) + ")");
+  projection_excluded_ = std::move(triangles);
+}
+
+void FluidSolver::project_pressure_gradient() {
+  projected_gradient_.setZero();
+  if (params_.pressure_stabilisation_form != PressureStabilisationForm::projected) return;
+  // Weighted by the stabilisation's own weight c_K |K|, so that grad p - xi is nearly orthogonal
+  // to xi in the inner product S uses.
+  const Eigen::VectorXd& source = state_;
+  const KernelParams kp = kernel_params(assembled_inv_dt_);
+  std::vector<double> weight(mesh_.num_vertices(), 0.0);
+  for (int t = 0; t < mesh_.num_triangles(); ++t) {
+    if (!projection_excluded_.empty() && projection_excluded_[t]) continue;
+    const auto& tri = mesh_.triangles[t];
+    const auto k = P1Triangle::of(mesh_, t);
+    Vector2 grad_p = Vector2::Zero();
+    for (int a = 0; a < 3; ++a) grad_p += source[dof::index(tri[a], dof::p)] * k.gradient[a];
+    const double w = pressure_stabilisation_weight(k, kp) * k.area;
+    for (int a = 0; a < 3; ++a) {
+      projected_gradient_.segment<2>(2 * tri[a]) += w * grad_p;
+      weight[tri[a]] += w;
+    }
+  }
+  for (int v = 0; v < mesh_.num_vertices(); ++v)
+    if (weight[v] > 0.0) projected_gradient_.segment<2>(2 * v) /= weight[v];
+}
+
+Vector2 FluidSolver::projected_gradient_on(int t) const {
+  if (params_.pressure_stabilisation_form != PressureStabilisationForm::projected ||
+      (!projection_excluded_.empty() && projection_excluded_[t]))
+    return Vector2::Zero();
+  const auto& tri = mesh_.triangles[t];
+  return (projected_gradient_.segment<2>(2 * tri[0]) + projected_gradient_.segment<2>(2 * tri[1]) +
+          projected_gradient_.segment<2>(2 * tri[2])) / 3.0;
 }
 
 void FluidSolver::build_dirichlet_dofs() {
@@ -148,6 +189,7 @@ void FluidSolver::set_time_history(double dt) {
 void FluidSolver::assemble_system(double t_new, double inv_dt) {
   const auto start = Clock::now();
   time_of_assembly_ = t_new;
+  project_pressure_gradient();
   std::fill(matrix_.valuePtr(), matrix_.valuePtr() + matrix_.nonZeros(), 0.0);
   rhs_.setZero();
   KernelParams kp = kernel_params(inv_dt);
@@ -156,6 +198,7 @@ void FluidSolver::assemble_system(double t_new, double inv_dt) {
   Vector9 b;
   const Eigen::VectorXd& w_field = advection_velocity();
   const Eigen::VectorXd& h_field = time_history();
+  const bool projected = params_.pressure_stabilisation_form == PressureStabilisationForm::projected;
   for (int t = 0; t < mesh_.num_triangles(); ++t) {
     const auto& tri = mesh_.triangles[t];
     std::array<Vector2, 3> w, h;
@@ -163,10 +206,16 @@ void FluidSolver::assemble_system(double t_new, double inv_dt) {
       w[a] = Vector2(w_field[dof::index(tri[a], dof::ux)], w_field[dof::index(tri[a], dof::uy)]);
       h[a] = Vector2(h_field[dof::index(tri[a], dof::ux)], h_field[dof::index(tri[a], dof::uy)]);
     }
-    element_system(P1Triangle::of(mesh_, t), w, h, kp, local, b);
+    const P1Triangle k = P1Triangle::of(mesh_, t);
+    element_system(k, w, h, kp, local, b);
     pattern_.add(matrix_, t, local);
     for (int a = 0; a < 3; ++a)
       for (int c = 0; c < 2; ++c) rhs_[dof::index(tri[a], c)] += b[3 * a + c];
+    if (!projected) continue;
+    // The continuity rows' c_K (xi, grad q)_K, exact for linear xi.
+    const Vector2 xi = projected_gradient_on(t);
+    const double c = pressure_stabilisation_weight(k, kp) * k.area;
+    for (int a = 0; a < 3; ++a) rhs_[dof::index(tri[a], dof::p)] += c * xi.dot(k.gradient[a]);
   }
 
   for (const auto& edge : mesh_.boundary_edges) {
@@ -365,7 +414,9 @@ SteadyResult FluidSolver::solve_steady(const SteadyParams& params) {
   require(params.max_iterations >= 1, "steady.max_iterations", params.max_iterations, "must be at least 1");
   require(params.pseudo_dt >= 0.0, "steady.pseudo_dt", params.pseudo_dt, "must be non-negative");
   const double inv_dt = params.pseudo_dt > 0.0 ? 1.0 / params.pseudo_dt : 0.0;
-  const bool linear = !params_.convection && inv_dt == 0.0;
+  // The projected stabilisation lags xi by one iterate: a Stokes solve then iterates too.
+  const bool linear = !params_.convection && inv_dt == 0.0 &&
+                      params_.pressure_stabilisation_form == PressureStabilisationForm::full;
   SteadyResult result;
   for (result.iterations = 1; result.iterations <= params.max_iterations; ++result.iterations) {
     if (inv_dt > 0.0) {

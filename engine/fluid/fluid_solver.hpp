@@ -75,6 +75,12 @@ class FluidSolver {
   // x = A^{-1} rhs for the assembled matrix: a direct solve when the factorisation is of this
   // matrix, else GMRES preconditioned by the last factorisation (see LinearSolverParams).
   Eigen::VectorXd solve(const Eigen::VectorXd& rhs);
+  // Triangles (flag per triangle; empty: none) on which the projected pressure stabilisation
+  // stays full and which the projection does not read: those an embedded surface cuts, whose
+  // nodal pressure gradient spans a jump. Read by the next assembly; ignored by the full form.
+  void exclude_from_pressure_projection(std::vector<char> triangles);
+  // xi of the current assembly at each vertex (x, y interleaved; zero under the full form).
+  const Eigen::VectorXd& projected_pressure_gradient() const { return projected_gradient_; }
   // Whether step number `n` (1-based) refactorises under params().linear_solver.
   bool refactorises_at(long n) const;
   const Eigen::VectorXd& rhs() const { return rhs_; }
@@ -155,6 +161,11 @@ class FluidSolver {
   // The time history h of the current assembly: u^n (Euler: state_), 2 u^n - u^{n-1}/2 (BDF2).
   const Eigen::VectorXd& time_history() const { return assembled_second_order() ? history_ : state_; }
   void assemble_system(double t_new, double inv_dt);
+  // xi for the next assembly: the lumped, weight-averaged projection of the pressure gradient of
+  // u^n (BDF2: of its extrapolation 2 p^n - p^{n-1}) over the triangles not excluded.
+  void project_pressure_gradient();
+  // The mean of xi on triangle t, or zero where the stabilisation is full there.
+  Vector2 projected_gradient_on(int t) const;
   void apply_dirichlet(double t_new);
   void check_finite_and_bounded(const Eigen::VectorXd& solution, double t_new) const;
   // The budget of u_new for the current assembly (its w, h, c0; u^n = state_, u^{n-1}).
@@ -180,6 +191,8 @@ class FluidSolver {
   Eigen::VectorXd previous_state_;
   double previous_dt_ = 0.0;
   Eigen::VectorXd extrapolated_, history_;  // w and h of a BDF2 assembly (Euler reads state_)
+  std::vector<char> projection_excluded_;   // per triangle (empty: none)
+  Eigen::VectorXd projected_gradient_;      // xi, 2 per vertex
   double assembled_time_coefficient_ = 1.0;
   double assembled_step_dt_ = 0.0;          // dt of the current assembly (0: steady)
   long steps_ = 0;

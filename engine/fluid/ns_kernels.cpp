@@ -38,7 +38,7 @@ void element_system(const P1Triangle& k, const std::array<Vector2, 3>& w, const 
     div_w += w[a].dot(g[a]);
   }
 
-  const double stabilisation = params.pressure_stabilisation * k.diameter * k.diameter / params.eta * area;
+  const double stabilisation = pressure_stabilisation_weight(k, params) * area;
   const bool symmetric = params.viscous_form == ViscousForm::symmetric;
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {

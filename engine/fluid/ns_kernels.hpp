@@ -47,6 +47,11 @@ inline void element_system(const P1Triangle& k, const std::array<Vector2, 3>& w,
 // element length along the flow h_w = 2|w| / sum_a |w.grad phi_a| (the diameter when w = 0).
 double supg_tau(const P1Triangle& k, const Vector2& w_mean, const KernelParams& params);
 
+// The pressure stabilisation's weight on a triangle, alpha h_K^2 / eta (h_K the longest edge).
+inline double pressure_stabilisation_weight(const P1Triangle& k, const KernelParams& params) {
+  return params.pressure_stabilisation * k.diameter * k.diameter / params.eta;
+}
+
 // Consistent P1 mass matrix entry int phi_a phi_b = area/12 (1 + delta_ab).
 inline double mass_entry(double area, int a, int b) { return area / 12.0 * (a == b ? 2.0 : 1.0); }
 

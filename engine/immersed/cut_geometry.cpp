@@ -157,4 +157,12 @@ CutMesh cut_mesh(const Mesh& mesh, const std::vector<Point>& surface, bool close
   return cut;
 }
 
+std::vector<char> cut_triangle_flags(const Mesh& mesh, const std::vector<Point>& surface, bool closed) {
+  const CutMesh cut = cut_mesh(mesh, surface, closed, TipRule::extended);
+  std::vector<char> flags(mesh.num_triangles(), 0);
+  for (const CutElement& e : cut.elements) flags[e.triangle] = 1;
+  for (int t : cut.end_triangles) flags[t] = 1;
+  return flags;
+}
+
 }  // namespace engine

@@ -63,4 +63,8 @@ std::vector<SubTriangle> split_triangle(const std::array<Point, 3>& x, const std
 // segment.
 CutMesh cut_mesh(const Mesh& mesh, const std::vector<Point>& surface, bool closed, TipRule rule);
 
+// One flag per triangle: cut by the surface or holding an end of it (cut_mesh's elements and
+// end triangles), whatever the tip rule enriches.
+std::vector<char> cut_triangle_flags(const Mesh& mesh, const std::vector<Point>& surface, bool closed);
+
 }  // namespace engine

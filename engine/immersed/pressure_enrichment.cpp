@@ -57,7 +57,7 @@ CutElementTerms cut_element_terms(const P1Triangle& k, const CutElement& e, cons
   for (auto& row : terms.supg)
     for (auto& entry : row) entry.setZero();  // Eigen vectors are not zero-initialised
   const Point centre = centroid_of(e);
-  const double c = params.pressure_stabilisation * k.diameter * k.diameter / params.eta;
+  const double c = pressure_stabilisation_weight(k, params);
   const bool supg = params.convection && params.supg;
   const double tau = supg ? supg_tau(k, (w[0] + w[1] + w[2]) / 3.0, params) : 0.0;
   const auto& g = k.gradient;
@@ -131,7 +131,7 @@ EnergyCorrection PressureEnrichment::energy_correction(const FluidSolver& fluid,
     const auto& tri = mesh.triangles[e.triangle];
     const P1Triangle k = P1Triangle::of(mesh, e.triangle);
     const Point centre = centroid_of(e);
-    const double c = kp.pressure_stabilisation * k.diameter * k.diameter / kp.eta;
+    const double c = pressure_stabilisation_weight(k, kp);
     std::array<double, 3> jump{};
     Vector2 grad_p = Vector2::Zero();
     Eigen::Matrix2d grad_u = Eigen::Matrix2d::Zero();

@@ -372,6 +372,9 @@ void FsiSolver::note_solver_use(const ConstrainedSolverCounts& before) {
 const FsiStepReport& FsiSolver::step(double t_new, double dt) {
   const Refactorise refactorise = scheduled_refactorisation();
   const ConstrainedSolverCounts before = constrained_.counts();
+  if (fluid_.params().pressure_stabilisation_form == PressureStabilisationForm::projected)
+    fluid_.exclude_from_pressure_projection(
+        cut_triangle_flags(fluid_.mesh(), structure_.surface(structure_.state()), params_.closed_surface));
   fluid_.assemble(t_new, dt);
   if (params_.scheme == CouplingScheme::implicit && structure_.responds_to_load())
     step_implicit(t_new, dt, refactorise);

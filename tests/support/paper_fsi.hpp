@@ -41,6 +41,7 @@ struct PaperFsiOptions {
   // solve for ω (FsiParams::joint_velocity_solve).
   engine::AugmentedSolve augmented_solve = engine::AugmentedSolve::monolithic;
   bool joint_velocity_solve = true;
+  engine::PressureStabilisationForm pressure_stabilisation_form = engine::PressureStabilisationForm::full;
 };
 
 // A protocol's time defaults (today BDF2 with the steady τ) on these options.
@@ -65,6 +66,7 @@ inline std::vector<FsiSample> run_paper_fsi(const PaperFsiOptions& o) {
   FluidParams fluid_params;
   fluid_params.time_scheme = o.time_scheme;
   fluid_params.supg_time_scale = o.supg_time_scale;
+  fluid_params.pressure_stabilisation_form = o.pressure_stabilisation_form;
   FluidSolver fluid(mesh, fluid_params, channel_boundaries(bc));
   RigidLeafletParams lp;
   lp.block_deg = o.block_deg;

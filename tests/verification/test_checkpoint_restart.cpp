@@ -300,6 +300,19 @@ TEST(CheckpointRestart, ValveWithTheBdf2FluidRestartsBitIdentically) {
   });
 }
 
+// The projected pressure stabilisation: its projection is rebuilt from the checkpointed pressure
+// and the cut of the checkpointed leaflet, so the restarted step sees the same xi.
+TEST(CheckpointRestart, ValveWithTheProjectedPressureStabilisationRestartsBitIdentically) {
+  const test_support::ProtocolTimeDefaults defaults = test_support::protocol_time_defaults();
+  expect_exact_restart("valve_projected", [&](CaseInput& in) {
+    in.fluid.time_scheme = in.structure->time_scheme = defaults.scheme;
+    in.fluid.supg_time_scale = defaults.supg_time_scale;
+    in.fluid.pressure_stabilisation_form = PressureStabilisationForm::projected;
+    in.coupling.augmented_solve = AugmentedSolve::bordered;
+    in.coupling.scheme = CouplingScheme::geometry_explicit;
+  });
+}
+
 // Refactorisation by need (fluid.refactorise_above_iterations): the age of the factorisation and
 // the previous step's GMRES count decide, and both restart from the checkpoint's refresh in the
 // run that goes on and in the restarted one.

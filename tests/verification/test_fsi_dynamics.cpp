@@ -18,7 +18,10 @@ namespace {
 
 // closes_within_the_cycle: the leaflet is back at 90° before t = 0.8 (the structured h = 1/16
 // mesh); otherwise it must at least have turned 10° back towards closing by t = 0.75.
-void expect_opens_to_its_stop_and_closes(const std::vector<FsiSample>& s, bool closes_within_the_cycle) {
+// rebound_deg: how far the leaflet may leave its 45° stop again during the opening plateau (a moment
+// reversal just after the impact; 0: never).
+void expect_opens_to_its_stop_and_closes(const std::vector<FsiSample>& s, bool closes_within_the_cycle,
+                                         double rebound_deg = 0.0) {
   double sum = 0, worst = 0;
   int max_iterations = 0;
   bool reached_stop = false, stayed = true, stayed_closed = true;
@@ -27,9 +30,13 @@ void expect_opens_to_its_stop_and_closes(const std::vector<FsiSample>& s, bool c
     sum += s[i].iterations;
     max_iterations = std::max(max_iterations, s[i].iterations);
     worst = std::max(worst, s[i].residual_ratio);
-    // Opening phase (p_in = +p0 on [0, 0.3)): θ never increases.
-    if (s[i].t < 0.3 && i > 0) {
+    // Opening phase (p_in = +p0 on [0, 0.3)): θ never increases before the stop, and stays within
+    // rebound_deg of it after.
+    if (s[i].t < 0.3 && i > 0 && !reached_stop) {
       EXPECT_LE(s[i].theta_deg, s[i - 1].theta_deg + 1e-12) << "t = " << s[i].t;
+    }
+    if (s[i].t < 0.3 && reached_stop) {
+      EXPECT_LE(s[i].theta_deg, 45.0 + rebound_deg + 1e-12) << "t = " << s[i].t;
     }
     if (std::abs(s[i].theta_deg - 45.0) < 1e-9) reached_stop = true;
     // At the stop, the leaflet stays while the moment pushes into it (M > 0).
@@ -81,6 +88,19 @@ TEST(FsiDynamics, PulseOpensTheValveToItsStopAndClosesIt) {
 TEST(FsiDynamics, TheSameWithBdf2AndTheSteadySupgTau) {
   const test_support::PaperFsiOptions o = test_support::with_protocol_time_defaults({});
   expect_opens_to_its_stop_and_closes(test_support::run_paper_fsi(o), true);
+}
+
+// The same with the projected pressure stabilisation (fluid.pressure_stabilisation_form): its lagged
+// projection keeps the opening, the stops, the closing and the energy identity (now with
+// S = c (grad p - xi, grad p)). Just after reaching the 45° stop the moment reverses for a few
+// milliseconds and the leaflet leaves the stop by 0.103° here (h = 1/16). That is the finer
+// solution's behaviour, not an artefact: the full form does the same at h = 1/64 (0.017°, moment
+// down to -26 dyn) and the projected one at 1/32 (0.014°, -34 dyn), while the full form at 1/32
+// keeps the moment positive (+6.6 dyn; the study's first cycle, docs/validation.md). Bound: 0.3°.
+TEST(FsiDynamics, TheSameWithTheProjectedPressureStabilisation) {
+  test_support::PaperFsiOptions o = test_support::with_protocol_time_defaults({});
+  o.pressure_stabilisation_form = engine::PressureStabilisationForm::projected;
+  expect_opens_to_its_stop_and_closes(test_support::run_paper_fsi(o), true, 0.3);
 }
 
 // The same on the unstructured Gmsh channel refined in the leaflet's sweep (cells h/2 there): the
