@@ -68,7 +68,8 @@ EnergyBudget FluidSolver::evaluate_energy(const Eigen::VectorXd& u_new, double i
       e.viscous_dissipation += params_.eta * k.area * grad_u.squaredNorm();
     }
     // c_K (grad p - xi, grad p)_K: the full form's c_K |grad p|^2 when xi = 0.
-    e.pressure_stabilisation += pressure_stabilisation_weight(k, kp) * k.area * (grad_p - projected_gradient_on(t)).dot(grad_p);
+    e.pressure_stabilisation +=
+        pressure_stabilisation_weight(k, kp) * k.area * (grad_p - projected_gradient_on(t)).dot(grad_p);
     const double norm_new = mass_norm(k.area, u), norm_old = mass_norm(k.area, old);
     e.kinetic_energy += 0.5 * params_.rho * norm_new;
     energy_old += 0.5 * params_.rho * norm_old;

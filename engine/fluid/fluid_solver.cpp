@@ -57,7 +57,6 @@ void FluidSolver::project_pressure_gradient() {
   if (params_.pressure_stabilisation_form != PressureStabilisationForm::projected) return;
   // Weighted by the stabilisation's own weight c_K |K|, so that grad p - xi is nearly orthogonal
   // to xi in the inner product S uses.
-  const Eigen::VectorXd& source = state_;
   const KernelParams kp = kernel_params(assembled_inv_dt_);
   std::vector<double> weight(mesh_.num_vertices(), 0.0);
   for (int t = 0; t < mesh_.num_triangles(); ++t) {
@@ -65,7 +64,7 @@ void FluidSolver::project_pressure_gradient() {
     const auto& tri = mesh_.triangles[t];
     const auto k = P1Triangle::of(mesh_, t);
     Vector2 grad_p = Vector2::Zero();
-    for (int a = 0; a < 3; ++a) grad_p += source[dof::index(tri[a], dof::p)] * k.gradient[a];
+    for (int a = 0; a < 3; ++a) grad_p += state_[dof::index(tri[a], dof::p)] * k.gradient[a];
     const double w = pressure_stabilisation_weight(k, kp) * k.area;
     for (int a = 0; a < 3; ++a) {
       projected_gradient_.segment<2>(2 * tri[a]) += w * grad_p;

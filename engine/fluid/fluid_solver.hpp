@@ -79,8 +79,6 @@ class FluidSolver {
   // stays full and which the projection does not read: those an embedded surface cuts, whose
   // nodal pressure gradient spans a jump. Read by the next assembly; ignored by the full form.
   void exclude_from_pressure_projection(std::vector<char> triangles);
-  // xi of the current assembly at each vertex (x, y interleaved; zero under the full form).
-  const Eigen::VectorXd& projected_pressure_gradient() const { return projected_gradient_; }
   // Whether step number `n` (1-based) refactorises under params().linear_solver.
   bool refactorises_at(long n) const;
   const Eigen::VectorXd& rhs() const { return rhs_; }
@@ -162,7 +160,7 @@ class FluidSolver {
   const Eigen::VectorXd& time_history() const { return assembled_second_order() ? history_ : state_; }
   void assemble_system(double t_new, double inv_dt);
   // xi for the next assembly: the lumped, weight-averaged projection of the pressure gradient of
-  // u^n (BDF2: of its extrapolation 2 p^n - p^{n-1}) over the triangles not excluded.
+  // u^n over the triangles not excluded (with BDF2 too: extrapolating it diverged, docs/numerics.md).
   void project_pressure_gradient();
   // The mean of xi on triangle t, or zero where the stabilisation is full there.
   Vector2 projected_gradient_on(int t) const;
