@@ -175,7 +175,8 @@ TEST(ShippedProtocol, RoundTripOfEveryCase) {
   int n = 0;
   for (const char* file : {"stenosis_grades.json", "stenosis_grades_h16.json", "stenosis_grades_h64.json", "stenosis_grades_periodic.json", "block20_h64.json", "ci_quick.json",
                            "fixed_leaflet_stokes.json", "ci_sweep.json", "validation_sweep.json",
-                           "fixed_leaflet_refined.json", "fixed_leaflet_refined_ladder.json"}) {
+                           "fixed_leaflet_refined.json", "fixed_leaflet_refined_ladder.json",
+                           "pressure_stabilisation_ladder.json", "fixed_leaflet_forms.json"}) {
     for (const auto& c : study::read_protocol(kProtocols / file).cases) {
       EXPECT_EQ(c.resolved, study::to_json(c.config)) << c.name;
       const auto back = study::config_from_json(c.resolved, "x");
@@ -185,14 +186,14 @@ TEST(ShippedProtocol, RoundTripOfEveryCase) {
       ++n;
     }
   }
-  EXPECT_EQ(n, 11 + 4 + 4 + 3 + 1 + 6 + 2 * 72 + 12 + 12);  // the validation sweep's 72 cases have their companions
+  EXPECT_EQ(n, 11 + 4 + 4 + 3 + 1 + 6 + 2 * 72 + 12 + 12 + 18 + 16);  // the validation sweep's 72 cases have their companions
 }
 
 // ---- resolution, merge, sweep ------------------------------------------------------------------
 
 TEST(Resolve, EveryKeyPresent) {
   const json j = study::to_json(study::default_config());
-  const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 6},     {"fluid", 8},   {"inlet", 12},
+  const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 6},     {"fluid", 9},   {"inlet", 12},
                                                        {"valve", 11},   {"coupling", 7}, {"surface", 2}, {"time", 8},
                                                        {"sections", 5}, {"output", 2},   {"limits", 2},
                                                        {"uncertainty", 3}, {"reference", 2}};
@@ -602,6 +603,8 @@ TEST(ProtocolErrors, CouplingAndTime) {
                "cases[0].coupling.augmented_solve = \"cg\": must be one of \"monolithic\", \"bordered\"");
   EXPECT_ERROR(one_case({{"coupling", {{"acceleration", "anderson"}}}}),
                "cases[0].coupling.acceleration = \"anderson\": must be one of \"aitken\", \"constant\"");
+  EXPECT_ERROR(one_case({{"fluid", {{"pressure_stabilisation_form", "orthogonal"}}}}),
+               "cases[0].fluid.pressure_stabilisation_form = \"orthogonal\": must be one of \"full\", \"projected\"");
   EXPECT_ERROR(one_case({{"time", {{"dt", 0.2}}}}), "cases[0].time.dt = 0.2: must lie in (0, 0.1]");
   EXPECT_ERROR(one_case({{"time", {{"cycles", 0}}}}), "cases[0].time.cycles = 0: must lie in [1, 1000]");
   EXPECT_ERROR(one_case({{"time", {{"t_end", 3.0}}}}), "cases[0].time.t_end = 3.0: is derived for a periodic inlet");
