@@ -176,7 +176,9 @@ TEST(ShippedProtocol, RoundTripOfEveryCase) {
   for (const char* file : {"stenosis_grades.json", "stenosis_grades_h16.json", "stenosis_grades_h64.json", "stenosis_grades_periodic.json", "block20_h64.json", "ci_quick.json",
                            "fixed_leaflet_stokes.json", "ci_sweep.json", "validation_sweep.json",
                            "fixed_leaflet_refined.json", "fixed_leaflet_refined_ladder.json",
-                           "pressure_stabilisation_ladder.json", "fixed_leaflet_forms.json"}) {
+                           "pressure_stabilisation_ladder.json", "fixed_leaflet_forms.json",
+                           "stenosis_grades_projected.json", "stenosis_grades_projected_dt1e-3.json",
+                           "stenosis_grades_h64_projected.json"}) {
     for (const auto& c : study::read_protocol(kProtocols / file).cases) {
       EXPECT_EQ(c.resolved, study::to_json(c.config)) << c.name;
       const auto back = study::config_from_json(c.resolved, "x");
@@ -186,7 +188,7 @@ TEST(ShippedProtocol, RoundTripOfEveryCase) {
       ++n;
     }
   }
-  EXPECT_EQ(n, 11 + 4 + 4 + 3 + 1 + 6 + 2 * 72 + 12 + 12 + 18 + 16);  // the validation sweep's 72 cases have their companions
+  EXPECT_EQ(n, 11 + 4 + 4 + 3 + 1 + 6 + 2 * 72 + 12 + 12 + 18 + 16 + 4 + 4 + 4);  // the validation sweep's 72 cases have their companions
 }
 
 // ---- resolution, merge, sweep ------------------------------------------------------------------
