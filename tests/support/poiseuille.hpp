@@ -44,6 +44,8 @@ struct Solution {
   double relative_l2_error;
   double flow_rate;
   double max_pressure_error;
+  double stabilisation_share;  // S(p, p) / P_visc of the solution
+  int iterations;              // of the steady solve
 };
 
 inline Solution solve(const PoiseuilleCase& c, double h) {
@@ -54,12 +56,14 @@ inline Solution solve(const PoiseuilleCase& c, double h) {
   FluidSolver solver(mesh, c.fluid, c.boundaries());
   SteadyParams steady;
   steady.tolerance = 1e-12;
-  solver.solve_steady(steady);
+  const SteadyResult r = solver.solve_steady(steady);
   const auto exact = [&](const Point& x) { return c.exact(x); };
   Solution s;
   s.l2_error = test_support::velocity_l2_error(mesh, solver.state(), exact);
   s.relative_l2_error = s.l2_error / test_support::velocity_l2_norm(mesh, exact);
   s.flow_rate = -solver.flow_rate("inlet");
+  s.stabilisation_share = solver.energy().pressure_stabilisation / solver.energy().viscous_dissipation;
+  s.iterations = r.iterations;
   const auto p = solver.pressure();
   s.max_pressure_error = 0.0;
   for (int v = 0; v < mesh.num_vertices(); ++v)

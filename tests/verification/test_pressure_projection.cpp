@@ -22,30 +22,13 @@ using namespace engine;
 
 namespace {
 
-struct SteadyOutcome {
-  test_support::Solution solution;
-  double stabilisation_share;  // S(p, p) / P_visc
-  int iterations;
-};
-
-SteadyOutcome steady_poiseuille(PressureStabilisationForm form, double h) {
+// Steady Stokes Poiseuille flow, gradient form under pressure tractions (the exact pressure is linear).
+test_support::Solution steady_poiseuille(PressureStabilisationForm form, double h) {
   test_support::PoiseuilleCase c;
   c.fluid.convection = false;
   c.fluid.viscous_form = ViscousForm::gradient;
   c.fluid.pressure_stabilisation_form = form;
-  ChannelMeshParams mp;
-  mp.length = c.length;
-  mp.h = h;
-  const Mesh mesh = make_half_channel(mp);
-  FluidSolver solver(mesh, c.fluid, c.boundaries());
-  SteadyParams steady;
-  steady.tolerance = 1e-12;
-  const SteadyResult r = solver.solve_steady(steady);
-  SteadyOutcome o;
-  o.solution = test_support::solve(c, h);  // the same solve through the shared helper, for the errors
-  o.stabilisation_share = solver.energy().pressure_stabilisation / solver.energy().viscous_dissipation;
-  o.iterations = r.iterations;
-  return o;
+  return test_support::solve(c, h);
 }
 
 }  // namespace
@@ -58,16 +41,16 @@ SteadyOutcome steady_poiseuille(PressureStabilisationForm form, double h) {
 TEST(PressureProjection, PoiseuilleSeesAlmostNoStabilisationAndASmallerError) {
   std::vector<double> shares;
   for (double h : {1.0 / 8, 1.0 / 16}) {
-    const SteadyOutcome full = steady_poiseuille(PressureStabilisationForm::full, h);
-    const SteadyOutcome projected = steady_poiseuille(PressureStabilisationForm::projected, h);
+    const test_support::Solution full = steady_poiseuille(PressureStabilisationForm::full, h);
+    const test_support::Solution projected = steady_poiseuille(PressureStabilisationForm::projected, h);
     std::printf("h = 1/%g: S/P_visc full %.3e, projected %.3e (%d iterations); L2 error full %.4e, projected %.4e; "
                 "max |p - p_exact| full %.3e, projected %.3e\n",
                 1 / h, full.stabilisation_share, projected.stabilisation_share, projected.iterations,
-                full.solution.l2_error, projected.solution.l2_error, full.solution.max_pressure_error,
-                projected.solution.max_pressure_error);
+                full.l2_error, projected.l2_error, full.max_pressure_error,
+                projected.max_pressure_error);
     EXPECT_LT(std::abs(projected.stabilisation_share), full.stabilisation_share / 20) << "h = " << h;
-    EXPECT_LT(projected.solution.l2_error, full.solution.l2_error) << "h = " << h;
-    EXPECT_LT(projected.solution.max_pressure_error, full.solution.max_pressure_error) << "h = " << h;
+    EXPECT_LT(projected.l2_error, full.l2_error) << "h = " << h;
+    EXPECT_LT(projected.max_pressure_error, full.max_pressure_error) << "h = " << h;
     EXPECT_GT(projected.iterations, 1);  // the lag is iterated out, not ignored
     shares.push_back(std::abs(projected.stabilisation_share));
   }
