@@ -54,6 +54,7 @@ void FluidSolver::exclude_from_pressure_projection(std::vector<char> triangles) 
 
 void FluidSolver::project_pressure_gradient() {
   projected_gradient_.setZero();
+  projected_vertex_.assign(mesh_.num_vertices(), 0);
   if (params_.pressure_stabilisation_form != PressureStabilisationForm::projected) return;
   // Weighted by the stabilisation's own weight c_K |K|, so that grad p - xi is nearly orthogonal
   // to xi in the inner product S uses.
@@ -72,7 +73,15 @@ void FluidSolver::project_pressure_gradient() {
     }
   }
   for (int v = 0; v < mesh_.num_vertices(); ++v)
-    if (weight[v] > 0.0) projected_gradient_.segment<2>(2 * v) /= weight[v];
+    if (weight[v] > 0.0) {
+      projected_gradient_.segment<2>(2 * v) /= weight[v];
+      projected_vertex_[v] = 1;
+    }
+}
+
+std::optional<Vector2> FluidSolver::projected_gradient_at(int vertex) const {
+  if (projected_vertex_.empty() || !projected_vertex_[vertex]) return std::nullopt;
+  return Vector2(projected_gradient_.segment<2>(2 * vertex));
 }
 
 Vector2 FluidSolver::projected_gradient_on(int t) const {

@@ -4,6 +4,7 @@
 // (checks, energy budget). The steps are public so that an embedded-surface constraint can be
 // solved around the same factorisation.
 #include <Eigen/Core>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -79,6 +80,12 @@ class FluidSolver {
   // stays full and which the projection does not read: those an embedded surface cuts, whose
   // nodal pressure gradient spans a jump. Read by the next assembly; ignored by the full form.
   void exclude_from_pressure_projection(std::vector<char> triangles);
+  // The projected stabilisation's xi of the current assembly: its mean on triangle t (zero where
+  // the stabilisation is full there: the full form, or an excluded triangle), and its value at a
+  // vertex (nullopt where no triangle of the projection touches it, or the full form). An
+  // enriched pressure reads them to project its cut triangles per side.
+  Vector2 projected_gradient_on(int t) const;
+  std::optional<Vector2> projected_gradient_at(int vertex) const;
   // Whether step number `n` (1-based) refactorises under params().linear_solver.
   bool refactorises_at(long n) const;
   const Eigen::VectorXd& rhs() const { return rhs_; }
@@ -162,8 +169,6 @@ class FluidSolver {
   // xi for the next assembly: the lumped, weight-averaged projection of the pressure gradient of
   // u^n over the triangles not excluded (with BDF2 too: extrapolating it diverged, docs/numerics.md).
   void project_pressure_gradient();
-  // The mean of xi on triangle t, or zero where the stabilisation is full there.
-  Vector2 projected_gradient_on(int t) const;
   void apply_dirichlet(double t_new);
   void check_finite_and_bounded(const Eigen::VectorXd& solution, double t_new) const;
   // The budget of u_new for the current assembly (its w, h, c0; u^n = state_, u^{n-1}).
@@ -191,6 +196,7 @@ class FluidSolver {
   Eigen::VectorXd extrapolated_, history_;  // w and h of a BDF2 assembly (Euler reads state_)
   std::vector<char> projection_excluded_;   // per triangle (empty: none)
   Eigen::VectorXd projected_gradient_;      // xi, 2 per vertex
+  std::vector<char> projected_vertex_;      // per vertex: whether a projected triangle touches it
   double assembled_time_coefficient_ = 1.0;
   double assembled_step_dt_ = 0.0;          // dt of the current assembly (0: steady)
   long steps_ = 0;

@@ -127,10 +127,17 @@ void ConstrainedSolver::prepare(const FluidSolver& fluid, const SurfaceInterpola
   }
 }
 
-Eigen::VectorXd ConstrainedSolver::rhs_of(const Eigen::VectorXd& fluid_rhs, const Eigen::VectorXd& surface_velocity) const {
+Eigen::VectorXd ConstrainedSolver::rhs_of(const Eigen::VectorXd& fluid_rhs, const Eigen::VectorXd& surface_velocity,
+                                          const PressureEnrichment* enrichment) const {
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(augmented_.rows());
   rhs.head(fluid_size_) = fluid_rhs;
   rhs.tail(surface_velocity.size()) = surface_velocity;
+  if (enrichment && enrichment->size() > 0) {
+    if (fluid_size_ + enrichment->size() + surface_velocity.size() != rhs.size())
+      throw LinearSolverError("rhs_of: the enrichment is not the one of the prepared system");
+    for (const auto& [row, value] : enrichment->fluid_rhs()) rhs[row] += value;
+    rhs.segment(fluid_size_, enrichment->size()) = enrichment->enriched_rhs();
+  }
   return rhs;
 }
 
@@ -281,7 +288,7 @@ ConstrainedSolution ConstrainedSolver::solve(const FluidSolver& fluid, const Sur
                                              const Eigen::VectorXd& surface_velocity, Refactorise refactorise,
                                              const PressureEnrichment* enrichment) {
   prepare(fluid, k, refactorise, enrichment);
-  return split(fluid, k, solve_augmented(rhs_of(fluid.rhs(), surface_velocity)), enrichment);
+  return split(fluid, k, solve_augmented(rhs_of(fluid.rhs(), surface_velocity, enrichment)), enrichment);
 }
 
 void ConstrainedSolver::request_refactorisation() {

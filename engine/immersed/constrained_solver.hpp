@@ -72,10 +72,13 @@ class ConstrainedSolver {
 
   // The same in pieces, for several right-hand sides on one geometry: build the augmented matrix
   // (and factorise it as `refactorise` says), solve for
-  // [b; 0; U_Σ] stacked (rhs_of), split the solution.
+  // [b; 0; U_Σ] stacked (rhs_of), split the solution. rhs_of with the enrichment adds its own
+  // right-hand side (PressureEnrichment::fluid_rhs, enriched_rhs): pass it for the step's b, not
+  // for a response to U_Σ alone.
   void prepare(const FluidSolver& fluid, const SurfaceInterpolation& k, Refactorise refactorise,
                const PressureEnrichment* enrichment = nullptr);
-  Eigen::VectorXd rhs_of(const Eigen::VectorXd& fluid_rhs, const Eigen::VectorXd& surface_velocity) const;
+  Eigen::VectorXd rhs_of(const Eigen::VectorXd& fluid_rhs, const Eigen::VectorXd& surface_velocity,
+                         const PressureEnrichment* enrichment = nullptr) const;
   // `sequence` names a kind of right-hand side (0: the step's, 1: the geometry-explicit unit
   // motion's); GMRES starts from the last solution of the same sequence (params.warm_start).
   Eigen::VectorXd solve_augmented(const Eigen::VectorXd& rhs, int sequence = 0);

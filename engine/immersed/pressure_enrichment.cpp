@@ -47,6 +47,50 @@ std::array<Vector2, 3> velocities(const Eigen::VectorXd& state, const std::array
   return u;
 }
 
+// xi at the vertices of the cut triangles: the fluid's where a projected triangle touches the
+// vertex; elsewhere (a wall vertex whose triangles are all cut) the mean of the fluid's xi at the
+// vertices that share a cut triangle with it on its side; none: absent.
+std::map<int, Vector2> vertex_gradients(const FluidSolver& fluid, const CutMesh& cut) {
+  const auto& triangles = fluid.mesh().triangles;
+  std::map<int, Vector2> xi;
+  std::map<int, std::pair<Vector2, int>> filled;  // vertex -> (sum, count)
+  for (const CutElement& e : cut.elements) {
+    const auto& tri = triangles[e.triangle];
+    for (int a = 0; a < 3; ++a) {
+      if (const auto at = fluid.projected_gradient_at(tri[a])) {
+        xi[tri[a]] = *at;
+        continue;
+      }
+      auto& [sum, count] = filled.try_emplace(tri[a], Vector2::Zero(), 0).first->second;
+      for (int b = 0; b < 3; ++b)
+        if (const auto at = fluid.projected_gradient_at(tri[b]); at && e.vertex_side[b] == e.vertex_side[a]) {
+          sum += *at;
+          ++count;
+        }
+    }
+  }
+  for (const auto& [vertex, sum_count] : filled)
+    if (sum_count.second > 0) xi[vertex] = sum_count.first / sum_count.second;
+  return xi;
+}
+
+// xi_s of each side of a cut triangle: the mean of xi at its vertices on side s (none: zero, the
+// full form on that side).
+std::array<Vector2, 2> side_gradients(const std::map<int, Vector2>& xi_at, const std::array<int, 3>& tri,
+                                      const CutElement& e) {
+  std::array<Vector2, 2> xi{Vector2::Zero(), Vector2::Zero()};
+  std::array<int, 2> count{0, 0};
+  for (int a = 0; a < 3; ++a) {
+    const auto at = xi_at.find(tri[a]);
+    if (at == xi_at.end()) continue;
+    xi[e.vertex_side[a]] += at->second;
+    ++count[e.vertex_side[a]];
+  }
+  for (int s = 0; s < 2; ++s)
+    if (count[s] > 0) xi[s] /= count[s];
+  return xi;
+}
+
 }  // namespace
 
 CutElementTerms cut_element_terms(const P1Triangle& k, const CutElement& e, const std::array<Vector2, 3>& w,
@@ -86,12 +130,33 @@ PressureEnrichment::PressureEnrichment(const FluidSolver& fluid, const std::vect
   element_of_triangle_.assign(mesh.num_triangles(), -1);
   const KernelParams kp = fluid.assembled_kernel_params();
   const auto& dirichlet = fluid.is_dirichlet();
+  const bool projected = fluid.params().pressure_stabilisation_form == PressureStabilisationForm::projected;
+  enriched_rhs_ = Eigen::VectorXd::Zero(size());
+  const std::map<int, Vector2> xi_at = projected ? vertex_gradients(fluid, cut_) : std::map<int, Vector2>{};
+  xi_side_.assign(cut_.elements.size(), {Vector2::Zero(), Vector2::Zero()});
   for (std::size_t i = 0; i < cut_.elements.size(); ++i) {
     const CutElement& e = cut_.elements[i];
     element_of_triangle_[e.triangle] = static_cast<int>(i);
     const auto& tri = mesh.triangles[e.triangle];
     const P1Triangle k = P1Triangle::of(mesh, e.triangle);
     const CutElementTerms terms = cut_element_terms(k, e, velocities(fluid.advection_velocity(), tri), kp);
+    if (projected) {
+      // c sum_T |T| (xi_s(T), grad q_T) in place of the fluid's c |K| (xi_K, grad q).
+      const auto xi = xi_side_[i] = side_gradients(xi_at, tri, e);
+      const double c = pressure_stabilisation_weight(k, kp);
+      Vector2 weighted_xi = -k.area * fluid.projected_gradient_on(e.triangle);
+      for (const SubTriangle& t : e.pieces) {
+        weighted_xi += t.area * xi[t.side];
+        for (int b = 0; b < 3; ++b) {
+          const int eb = cut_.enriched_index[tri[b]];
+          if (eb >= 0) enriched_rhs_[eb] += c * t.area * factor(t, e, b) * xi[t.side].dot(k.gradient[b]);
+        }
+      }
+      for (int a = 0; a < 3; ++a) {
+        const int row = dof::index(tri[a], dof::p);
+        if (!dirichlet[row]) fluid_rhs_.emplace_back(row, c * weighted_xi.dot(k.gradient[a]));
+      }
+    }
     for (int b = 0; b < 3; ++b) {
       const int eb = cut_.enriched_index[tri[b]];
       for (int a = 0; a < 3; ++a) {
@@ -127,7 +192,8 @@ EnergyCorrection PressureEnrichment::energy_correction(const FluidSolver& fluid,
   const KernelParams kp = fluid.assembled_kernel_params();
   const bool supg = kp.convection && kp.supg;
   std::map<int, double> reaction;  // boundary index -> power
-  for (const CutElement& e : cut_.elements) {
+  for (std::size_t i = 0; i < cut_.elements.size(); ++i) {
+    const CutElement& e = cut_.elements[i];
     const auto& tri = mesh.triangles[e.triangle];
     const P1Triangle k = P1Triangle::of(mesh, e.triangle);
     const Point centre = centroid_of(e);
@@ -142,12 +208,14 @@ EnergyCorrection PressureEnrichment::energy_correction(const FluidSolver& fluid,
       grad_p += u_new[dof::index(tri[a], dof::p)] * k.gradient[a];
       grad_u += u[a] * k.gradient[a].transpose();
     }
-    correction.stabilisation_replaced += c * k.area * grad_p.squaredNorm();
+    // What the fluid counted on K, and per piece c |T| (grad p_T - xi_s, grad p_T) (xi = 0: full).
+    correction.stabilisation_replaced += c * k.area * (grad_p - fluid.projected_gradient_on(e.triangle)).dot(grad_p);
     const double tau = supg ? supg_tau(k, (w[0] + w[1] + w[2]) / 3.0, kp) : 0.0;
     for (const SubTriangle& t : e.pieces) {
       Vector2 grad_jump = Vector2::Zero();
       for (int a = 0; a < 3; ++a) grad_jump += factor(t, e, a) * jump[a] * k.gradient[a];
-      const double s = c * t.area * (grad_p + grad_jump).squaredNorm();
+      const Vector2 grad_p_t = grad_p + grad_jump;
+      const double s = c * t.area * (grad_p_t - xi_side_[i][t.side]).dot(grad_p_t);
       (t.side == 0 ? correction.stabilisation_cut_minus : correction.stabilisation_cut_plus) += s;
       if (!supg) continue;
       Vector2 w_t = Vector2::Zero();

@@ -67,6 +67,15 @@ class PressureEnrichment {
   const std::vector<Entry>& c() const { return c_; }
   // D: (enriched column, enriched row).
   const std::vector<Entry>& d() const { return d_; }
+  // The projected pressure stabilisation per side of the cut triangles (zero with the full form):
+  // on each piece T of side s, S_T = c (grad p_T - xi_s, grad q_T), with xi_s the mean of xi at
+  // the triangle's vertices on side s (those the projection touches; none: xi_s = 0, the full
+  // form). Its right-hand side: fluid_rhs() replaces the fluid's whole-triangle c (xi_K, grad q)_K
+  // in the continuity rows (free rows only; to add to the fluid's b), enriched_rhs() is that of
+  // the enriched rows (q = psi_a). Only the step's right-hand side holds them, not a response to
+  // surface motion alone.
+  const std::vector<std::pair<int, double>>& fluid_rhs() const { return fluid_rhs_; }
+  const Eigen::VectorXd& enriched_rhs() const { return enriched_rhs_; }
   // The same enriched vertices in the same order (a factorisation of the bordered system is a
   // good preconditioner only for the same border).
   bool same_unknowns(const PressureEnrichment& other) const {
@@ -75,7 +84,7 @@ class PressureEnrichment {
 
   // What the enriched pressure adds to the step's energy budget, evaluated pointwise from the
   // formulas (independently of B, C, D): the per-side stabilisation of the cut triangles replacing
-  // the fluid's whole-triangle S_K(p, p), the SUPG pressure work of the jump, and the work of the
+  // the fluid's whole-triangle c (grad p - xi_K, grad p)_K, the SUPG pressure work of the jump, and the work of the
   // Dirichlet reactions' enriched part. u_new: the solved fluid state; enriched: e.
   EnergyCorrection energy_correction(const FluidSolver& fluid, const Eigen::VectorXd& u_new,
                                      const Eigen::VectorXd& enriched) const;
@@ -89,6 +98,9 @@ class PressureEnrichment {
   CutMesh cut_;
   std::vector<int> element_of_triangle_;  // triangle -> index into cut_.elements, or -1
   std::vector<Entry> b_, c_, d_;
+  std::vector<std::array<Vector2, 2>> xi_side_;  // per cut element: xi_s of each side
+  std::vector<std::pair<int, double>> fluid_rhs_;
+  Eigen::VectorXd enriched_rhs_;
 };
 
 }  // namespace engine

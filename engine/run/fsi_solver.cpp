@@ -123,7 +123,7 @@ void FsiSolver::step_geometry_explicit(double t_new, double dt, Refactorise refa
   e.enrichment = enrich(kinematics);
   constrained_.prepare(fluid_, e.interpolation, refactorise, &e.enrichment);
   const int m = 2 * e.interpolation.size();
-  const Eigen::VectorXd step_rhs = constrained_.rhs_of(fluid_.rhs(), Eigen::VectorXd::Zero(m));
+  const Eigen::VectorXd step_rhs = constrained_.rhs_of(fluid_.rhs(), Eigen::VectorXd::Zero(m), &e.enrichment);
   const auto unit_motion_rhs = [&] {  // u_Σ of ω = 1, b = 0
     StructureState unit = kinematics;
     unit.velocities = Eigen::VectorXd::Ones(1);

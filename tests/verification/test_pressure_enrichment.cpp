@@ -251,3 +251,75 @@ TEST(ManufacturedJump, AConstantJumpIsNotStabilisedAcrossTheSurface) {
   EXPECT_LT(with_jump, 1e-20 * continuous + 1e-18);
   EXPECT_GT(continuous, 1e3);
 }
+
+// The projected stabilisation on the cut triangles, per side (FluidParams::pressure_stabilisation_form
+// = projected): for a pressure linear on each side with a jump across the surface, the projection
+// of the uncut triangles' gradients is each side's own gradient at every vertex that touches an
+// uncut triangle (the line misses the vertices); the wall vertex (0.6875, 1), whose triangles are
+// all cut, takes it from its side's neighbours in the cut triangles. So
+// c (grad p_T - xi_s, grad q_T) vanishes piece by piece. Then the continuity and enriched rows of
+// the discrete system hold with u = 0 (matrix times state equals the right-hand side, the
+// enrichment's included), and the budget's S vanishes, cut triangles included. Tolerance 1e-11 of
+// the rows' size (rounding of O(100) terms of size c |grad p| |grad q| |K|). Before the cut
+// triangles were projected per side their rows kept c |T| grad p_T . grad phi_a, the size of the
+// rows; without the wall vertex's fill, 3.0e-5 against rows of 6.5e-4 (measured). Measured now:
+// 6.3e-18 and 4.3e-18, S 8.4e-21 against 0.706 without the enrichment.
+TEST(ManufacturedJump, TheProjectedFormVanishesOnLinearPressuresPerSide) {
+  const Mesh mesh = unit_square(1.0 / 16);
+  const Line line{Point(0.231, 0.0), Point(0.709, 1.0)};  // through no vertex
+  FluidParams fluid;
+  fluid.convection = false;
+  fluid.pressure_stabilisation_form = PressureStabilisationForm::projected;
+  FluidSolver solver(mesh, fluid,
+                     {{"left", TractionBoundary{}}, {"right", TractionBoundary{}}, {"bottom", TractionBoundary{}},
+                      {"top", TractionBoundary{}}});
+  const auto p_minus = [](const Point& x) { return 1.0 + 2.0 * x.x() - 3.0 * x.y(); };
+  const auto p_plus = [](const Point& x) { return 4.0 - x.x() + 0.5 * x.y(); };
+  Eigen::VectorXd state = Eigen::VectorXd::Zero(3 * mesh.num_vertices());
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    const Point& x = mesh.vertices[v];
+    state[dof::index(v, dof::p)] = line.level(x) > 0 ? p_plus(x) : p_minus(x);
+  }
+  solver.set_state(state, 0.0);
+  solver.exclude_from_pressure_projection(cut_triangle_flags(mesh, {line.a, line.b}, false));
+  solver.assemble_steady();  // projects the state's pressure gradient
+  const PressureEnrichment enrichment(solver, {line.a, line.b}, false, {});
+  ASSERT_GT(enrichment.size(), 0);
+  Eigen::VectorXd jump(enrichment.size());
+  for (int k = 0; k < enrichment.size(); ++k) {
+    const Point& x = mesh.vertices[enrichment.cut().enriched_vertices[k]];
+    jump[k] = p_plus(x) - p_minus(x);
+  }
+
+  // Continuity rows: A x + B e - b - (the enrichment's fluid rhs); enriched rows: C x + D e - rhs_e.
+  Eigen::VectorXd fluid_residual = solver.matrix() * state - solver.rhs();
+  for (const auto& b : enrichment.b()) fluid_residual[b.row] += b.value * jump[b.column];
+  for (const auto& [row, value] : enrichment.fluid_rhs()) fluid_residual[row] -= value;
+  Eigen::VectorXd enriched_residual = -enrichment.enriched_rhs();
+  for (const auto& c : enrichment.c()) enriched_residual[c.row] += c.value * state[c.column];
+  for (const auto& d : enrichment.d()) enriched_residual[d.row] += d.value * jump[d.column];
+  double worst = 0, size = 0;
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    worst = std::max(worst, std::abs(fluid_residual[dof::index(v, dof::p)]));
+    size = std::max(size, std::abs(solver.rhs()[dof::index(v, dof::p)]));
+  }
+  for (const auto& [row, value] : enrichment.fluid_rhs()) size = std::max(size, std::abs(value));
+  const double worst_enriched = enriched_residual.lpNorm<Eigen::Infinity>();
+  std::printf("continuity rows: max residual %.2e, enriched rows %.2e, rows' size %.2e\n", worst, worst_enriched,
+              size);
+  ASSERT_GT(size, 0.0);
+  EXPECT_LT(worst, 1e-11 * size);
+  EXPECT_LT(worst_enriched, 1e-11 * size);
+
+  // The budget's S; its scale: the same state's S without the enrichment's correction (the cut
+  // triangles' nodal gradients span the jump there, and the full form acts on them).
+  const EnergyCorrection correction = enrichment.energy_correction(solver, state, jump);
+  const EnergyBudget e = solver.accept(state, 0.0, 0.0, &correction);
+  const double across = solver.accept(state, 0.0, 0.0).pressure_stabilisation_total();
+  std::printf("budget S = %.3e (uncut %.3e, cut -/+ %.3e %.3e); without the enrichment %.3e\n",
+              e.pressure_stabilisation_total(), e.pressure_stabilisation, e.pressure_stabilisation_cut_minus,
+              e.pressure_stabilisation_cut_plus, across);
+  EXPECT_GT(across, 0.1);  // 0.706 measured
+  EXPECT_LT(std::abs(e.pressure_stabilisation_total()), 1e-11 * across);
+  EXPECT_LT(std::abs(e.pressure_stabilisation_cut_minus) + std::abs(e.pressure_stabilisation_cut_plus), 1e-11 * across);
+}
