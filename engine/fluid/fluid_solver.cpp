@@ -423,8 +423,8 @@ SteadyResult FluidSolver::solve_steady(const SteadyParams& params) {
   require(params.pseudo_dt >= 0.0, "steady.pseudo_dt", params.pseudo_dt, "must be non-negative");
   const double inv_dt = params.pseudo_dt > 0.0 ? 1.0 / params.pseudo_dt : 0.0;
   // The projected stabilisation lags xi by one iterate: a Stokes solve then iterates too.
-  const bool linear = !params_.convection && inv_dt == 0.0 &&
-                      params_.pressure_stabilisation_form == PressureStabilisationForm::full;
+  const bool same_matrix = !params_.convection && inv_dt == 0.0;  // Stokes: only the projection's rhs changes
+  const bool linear = same_matrix && params_.pressure_stabilisation_form == PressureStabilisationForm::full;
   SteadyResult result;
   for (result.iterations = 1; result.iterations <= params.max_iterations; ++result.iterations) {
     if (inv_dt > 0.0) {
@@ -436,7 +436,12 @@ SteadyResult FluidSolver::solve_steady(const SteadyParams& params) {
     } else {
       assemble_steady();
     }
-    factorise();
+    // The first factors serve every iterate of a matrix that does not change: bit for bit the
+    // same assembly, so they are the current matrix's factors.
+    if (result.iterations == 1 || !same_matrix)
+      factorise();
+    else
+      factorisation_is_current_ = true;
     const Eigen::VectorXd solution = solve(rhs_);
     double change = 0.0, size = 0.0;
     for (int v = 0; v < mesh_.num_vertices(); ++v)

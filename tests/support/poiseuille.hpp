@@ -46,6 +46,8 @@ struct Solution {
   double max_pressure_error;
   double stabilisation_share;  // S(p, p) / P_visc of the solution
   int iterations;              // of the steady solve
+  long factorisations;         // of the steady solve
+  long direct_solves;
 };
 
 inline Solution solve(const PoiseuilleCase& c, double h) {
@@ -64,6 +66,8 @@ inline Solution solve(const PoiseuilleCase& c, double h) {
   s.flow_rate = -solver.flow_rate("inlet");
   s.stabilisation_share = solver.energy().pressure_stabilisation / solver.energy().viscous_dissipation;
   s.iterations = r.iterations;
+  s.factorisations = solver.solver_counts().factorisations;
+  s.direct_solves = solver.solver_counts().direct_solves;
   const auto p = solver.pressure();
   s.max_pressure_error = 0.0;
   for (int v = 0; v < mesh.num_vertices(); ++v)

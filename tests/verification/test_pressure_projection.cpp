@@ -52,6 +52,9 @@ TEST(PressureProjection, PoiseuilleSeesAlmostNoStabilisationAndASmallerError) {
     EXPECT_LT(projected.l2_error, full.l2_error) << "h = " << h;
     EXPECT_LT(projected.max_pressure_error, full.max_pressure_error) << "h = " << h;
     EXPECT_GT(projected.iterations, 1);  // the lag is iterated out, not ignored
+    // The Stokes matrix is the same at every iterate: one factorisation, every solve direct.
+    EXPECT_EQ(projected.factorisations, 1);
+    EXPECT_EQ(projected.direct_solves, projected.iterations);
     shares.push_back(std::abs(projected.stabilisation_share));
   }
   EXPECT_GT(std::log2(shares[0] / shares[1]), 2.5);
