@@ -22,7 +22,7 @@ namespace {
 // reversal just after the impact; 0: never).
 void expect_opens_to_its_stop_and_closes(const std::vector<FsiSample>& s, bool closes_within_the_cycle,
                                          double rebound_deg = 0.0) {
-  double sum = 0, worst = 0;
+  double sum = 0, worst = 0, rebound = 0;
   int max_iterations = 0;
   bool reached_stop = false, stayed = true, stayed_closed = true;
   double closed_at = -1, released_at = -1;
@@ -37,6 +37,7 @@ void expect_opens_to_its_stop_and_closes(const std::vector<FsiSample>& s, bool c
     }
     if (s[i].t < 0.3 && reached_stop) {
       EXPECT_LE(s[i].theta_deg, 45.0 + rebound_deg + 1e-12) << "t = " << s[i].t;
+      rebound = std::max(rebound, s[i].theta_deg - 45.0);
     }
     if (std::abs(s[i].theta_deg - 45.0) < 1e-9) reached_stop = true;
     // At the stop, the leaflet stays while the moment pushes into it (M > 0).
@@ -50,7 +51,8 @@ void expect_opens_to_its_stop_and_closes(const std::vector<FsiSample>& s, bool c
     }
   }
   std::printf("mean coupling iterations %.2f, max %d, worst |P_num|/P_visc %.2e, closed at t = %.3f, released at "
-              "t = %.3f, final θ %.3f\n", sum / s.size(), max_iterations, worst, closed_at, released_at, s.back().theta_deg);
+              "t = %.3f, final θ %.3f, rebound off the 45° stop %.3f°\n", sum / s.size(), max_iterations, worst, closed_at,
+              released_at, s.back().theta_deg, rebound);
   EXPECT_TRUE(reached_stop);
   EXPECT_TRUE(stayed);
   // Tip ordinate at the 45° stop: 1 - 0.8 sin 45° = 0.4343 (the paper's Fig. 5 plateau).
@@ -93,14 +95,17 @@ TEST(FsiDynamics, TheSameWithBdf2AndTheSteadySupgTau) {
 // The same with the projected pressure stabilisation (fluid.pressure_stabilisation_form): its lagged
 // projection keeps the opening, the stops, the closing and the energy identity (now with
 // S = c (grad p - xi, grad p)). Just after reaching the 45° stop the moment reverses for a few
-// milliseconds and the leaflet leaves the stop by 0.103° here (h = 1/16). That is the finer
+// milliseconds and the leaflet leaves the stop by 0.275° here (h = 1/16, dt = 1e-3; 0.103° before
+// the cut triangles were projected per side, which damps less at the leaflet). That is the finer
 // solution's behaviour, not an artefact: the full form does the same at h = 1/64 (0.017°, moment
-// down to -26 dyn) and the projected one at 1/32 (0.014°, -34 dyn), while the full form at 1/32
-// keeps the moment positive (+6.6 dyn; the study's first cycle, docs/validation.md). Bound: 0.3°.
+// down to -26 dyn) and the projected one at 1/32 (0.028°; 0.014° and -34 dyn before the per-side
+// projection), while the full form at 1/32 keeps the moment positive (+6.6 dyn; the study's first
+// cycle at dt = 2e-3, docs/validation.md). Bound: 0.5°; at dt = 2e-3 the rebound falls from 0.068° at
+// 1/16 to 0.028° at 1/32.
 TEST(FsiDynamics, TheSameWithTheProjectedPressureStabilisation) {
   test_support::PaperFsiOptions o = test_support::with_protocol_time_defaults({});
   o.pressure_stabilisation_form = engine::PressureStabilisationForm::projected;
-  expect_opens_to_its_stop_and_closes(test_support::run_paper_fsi(o), true, 0.3);
+  expect_opens_to_its_stop_and_closes(test_support::run_paper_fsi(o), true, 0.5);
 }
 
 // The same on the unstructured Gmsh channel refined in the leaflet's sweep (cells h/2 there): the
