@@ -132,7 +132,7 @@ Eigen::VectorXd ConstrainedSolver::rhs_of(const Eigen::VectorXd& fluid_rhs, cons
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(augmented_.rows());
   rhs.head(fluid_size_) = fluid_rhs;
   rhs.tail(surface_velocity.size()) = surface_velocity;
-  if (enrichment && enrichment->size() > 0) {
+  if (enrichment) {  // its fluid rows even without enriched unknowns (cut triangles, none enriched)
     if (fluid_size_ + enrichment->size() + surface_velocity.size() != rhs.size())
       throw LinearSolverError("rhs_of: the enrichment is not the one of the prepared system");
     for (const auto& [row, value] : enrichment->fluid_rhs()) rhs[row] += value;

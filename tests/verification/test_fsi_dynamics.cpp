@@ -108,6 +108,19 @@ TEST(FsiDynamics, TheSameWithTheProjectedPressureStabilisation) {
   expect_opens_to_its_stop_and_closes(test_support::run_paper_fsi(o), true, 0.5);
 }
 
+// The same in the protocols' scheme (geometry-explicit, bordered, the joint solve for ω): its step
+// builds its right-hand side itself (ConstrainedSolver::rhs_of with the enrichment's per-side
+// projection), which the implicit scheme's solve does not share; the energy identity checks that
+// the equations solved are the ones the budget counts. Measured: worst |P_num|/P_visc 3.1e-10,
+// rebound 0.223°; with the step's right-hand side built without the enrichment, 2.74 (tried).
+TEST(FsiDynamics, TheProjectedFormInTheProtocolsScheme) {
+  test_support::PaperFsiOptions o = test_support::with_protocol_time_defaults({});
+  o.pressure_stabilisation_form = engine::PressureStabilisationForm::projected;
+  o.scheme = engine::CouplingScheme::geometry_explicit;
+  o.augmented_solve = engine::AugmentedSolve::bordered;
+  expect_opens_to_its_stop_and_closes(test_support::run_paper_fsi(o), true, 0.5);
+}
+
 // The same on the unstructured Gmsh channel refined in the leaflet's sweep (cells h/2 there): the
 // moving leaflet, its enrichment, its stops and the energy identity do not depend on a structured
 // mesh. On this coarse mesh (h = 1/16 away from the leaflet) the forward flow decelerates less

@@ -323,3 +323,51 @@ TEST(ManufacturedJump, TheProjectedFormVanishesOnLinearPressuresPerSide) {
   EXPECT_LT(std::abs(e.pressure_stabilisation_total()), 1e-11 * across);
   EXPECT_LT(std::abs(e.pressure_stabilisation_cut_minus) + std::abs(e.pressure_stabilisation_cut_plus), 1e-11 * across);
 }
+
+// The projected form's equations are the ones its budget counts, for any pressure and jump, also
+// where a cut triangle was not left out of the projection (as when the surface has moved into it
+// since the mask was made): there the fluid assembled c |K| (xi_K, grad q), which the enrichment's
+// right-hand side takes back, and the budget's correction replaces c |K| (grad p - xi_K, grad p).
+// Tested with (p, e) itself, the continuity and enriched rows (u = 0: only S and its right-hand
+// side are left in them) sum to the budget's S. Tolerance 1e-12 of S (round-off of sums of O(1000)
+// terms of either sign). Measured: 0.77707102380345 both, 2e-15 apart; without the right-hand
+// side's take-back of c |K| xi_K, or with the correction replacing c |K| |grad p|^2 instead, the
+// two differ by 1.7 % (tried).
+TEST(ManufacturedJump, TheProjectedFormsEquationsAreItsBudgetForAnyPressure) {
+  const Mesh mesh = unit_square(1.0 / 16);
+  const Line line{Point(0.231, 0.0), Point(0.709, 1.0)};
+  FluidParams fluid;
+  fluid.convection = false;
+  fluid.pressure_stabilisation_form = PressureStabilisationForm::projected;
+  FluidSolver solver(mesh, fluid,
+                     {{"left", TractionBoundary{}}, {"right", TractionBoundary{}}, {"bottom", TractionBoundary{}},
+                      {"top", TractionBoundary{}}});
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::VectorXd state = Eigen::VectorXd::Zero(3 * mesh.num_vertices());
+  for (int v = 0; v < mesh.num_vertices(); ++v) state[dof::index(v, dof::p)] = unit(random);
+  solver.set_state(state, 0.0);
+  solver.exclude_from_pressure_projection({});  // no triangle left out: xi_K != 0 on the cut ones
+  solver.assemble_steady();
+  const PressureEnrichment enrichment(solver, {line.a, line.b}, false, {});
+  ASSERT_GT(enrichment.size(), 0);
+  Eigen::VectorXd jump(enrichment.size());
+  for (int k = 0; k < enrichment.size(); ++k) jump[k] = unit(random);
+
+  Eigen::VectorXd fluid_residual = solver.matrix() * state - solver.rhs();
+  for (const auto& b : enrichment.b()) fluid_residual[b.row] += b.value * jump[b.column];
+  for (const auto& [row, value] : enrichment.fluid_rhs()) fluid_residual[row] -= value;
+  Eigen::VectorXd enriched_residual = -enrichment.enriched_rhs();
+  for (const auto& c : enrichment.c()) enriched_residual[c.row] += c.value * state[c.column];
+  for (const auto& d : enrichment.d()) enriched_residual[d.row] += d.value * jump[d.column];
+  double tested = jump.dot(enriched_residual);
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    tested += state[dof::index(v, dof::p)] * fluid_residual[dof::index(v, dof::p)];
+
+  const EnergyCorrection correction = enrichment.energy_correction(solver, state, jump);
+  const EnergyBudget e = solver.accept(state, 0.0, 0.0, &correction);
+  std::printf("rows tested with (p, e): %.15e; budget S: %.15e (cut -/+ %.3e %.3e)\n", tested,
+              e.pressure_stabilisation_total(), e.pressure_stabilisation_cut_minus, e.pressure_stabilisation_cut_plus);
+  EXPECT_NEAR(tested, e.pressure_stabilisation_total(), 1e-12 * std::abs(e.pressure_stabilisation_total()));
+  EXPECT_GT(std::abs(e.pressure_stabilisation_cut_minus) + std::abs(e.pressure_stabilisation_cut_plus), 0.0);
+}
