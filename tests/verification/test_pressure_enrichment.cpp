@@ -64,6 +64,31 @@ std::array<Point, 3> corners(const Mesh& mesh, int t) {
   return {mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]};
 }
 
+// Steady Stokes on the unit square with the projected stabilisation, traction on every side (the
+// continuity rows then hold only S and its right-hand side when u = 0).
+FluidSolver projected_stokes_solver(const Mesh& mesh) {
+  FluidParams fluid;
+  fluid.convection = false;
+  fluid.pressure_stabilisation_form = PressureStabilisationForm::projected;
+  return FluidSolver(mesh, fluid,
+                     {{"left", TractionBoundary{}}, {"right", TractionBoundary{}}, {"bottom", TractionBoundary{}},
+                      {"top", TractionBoundary{}}});
+}
+
+// The residuals of the bordered system's rows for (state, e), the enrichment's right-hand side
+// included: A x + B e - b - fluid_rhs (fluid rows), C x + D e - enriched_rhs (enriched rows).
+std::pair<Eigen::VectorXd, Eigen::VectorXd> row_residuals(const FluidSolver& solver,
+                                                          const PressureEnrichment& enrichment,
+                                                          const Eigen::VectorXd& state, const Eigen::VectorXd& jump) {
+  Eigen::VectorXd fluid = solver.matrix() * state - solver.rhs();
+  for (const auto& b : enrichment.b()) fluid[b.row] += b.value * jump[b.column];
+  for (const auto& [row, value] : enrichment.fluid_rhs()) fluid[row] -= value;
+  Eigen::VectorXd enriched = -enrichment.enriched_rhs();
+  for (const auto& c : enrichment.c()) enriched[c.row] += c.value * state[c.column];
+  for (const auto& d : enrichment.d()) enriched[d.row] += d.value * jump[d.column];
+  return {fluid, enriched};
+}
+
 }  // namespace
 
 TEST(CutGeometry, SubTrianglesPartitionAndIntegrateLinearFunctionsExactly) {
@@ -267,12 +292,7 @@ TEST(ManufacturedJump, AConstantJumpIsNotStabilisedAcrossTheSurface) {
 TEST(ManufacturedJump, TheProjectedFormVanishesOnLinearPressuresPerSide) {
   const Mesh mesh = unit_square(1.0 / 16);
   const Line line{Point(0.231, 0.0), Point(0.709, 1.0)};  // through no vertex
-  FluidParams fluid;
-  fluid.convection = false;
-  fluid.pressure_stabilisation_form = PressureStabilisationForm::projected;
-  FluidSolver solver(mesh, fluid,
-                     {{"left", TractionBoundary{}}, {"right", TractionBoundary{}}, {"bottom", TractionBoundary{}},
-                      {"top", TractionBoundary{}}});
+  FluidSolver solver = projected_stokes_solver(mesh);
   const auto p_minus = [](const Point& x) { return 1.0 + 2.0 * x.x() - 3.0 * x.y(); };
   const auto p_plus = [](const Point& x) { return 4.0 - x.x() + 0.5 * x.y(); };
   Eigen::VectorXd state = Eigen::VectorXd::Zero(3 * mesh.num_vertices());
@@ -291,13 +311,7 @@ TEST(ManufacturedJump, TheProjectedFormVanishesOnLinearPressuresPerSide) {
     jump[k] = p_plus(x) - p_minus(x);
   }
 
-  // Continuity rows: A x + B e - b - (the enrichment's fluid rhs); enriched rows: C x + D e - rhs_e.
-  Eigen::VectorXd fluid_residual = solver.matrix() * state - solver.rhs();
-  for (const auto& b : enrichment.b()) fluid_residual[b.row] += b.value * jump[b.column];
-  for (const auto& [row, value] : enrichment.fluid_rhs()) fluid_residual[row] -= value;
-  Eigen::VectorXd enriched_residual = -enrichment.enriched_rhs();
-  for (const auto& c : enrichment.c()) enriched_residual[c.row] += c.value * state[c.column];
-  for (const auto& d : enrichment.d()) enriched_residual[d.row] += d.value * jump[d.column];
+  const auto [fluid_residual, enriched_residual] = row_residuals(solver, enrichment, state, jump);
   double worst = 0, size = 0;
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     worst = std::max(worst, std::abs(fluid_residual[dof::index(v, dof::p)]));
@@ -336,12 +350,7 @@ TEST(ManufacturedJump, TheProjectedFormVanishesOnLinearPressuresPerSide) {
 TEST(ManufacturedJump, TheProjectedFormsEquationsAreItsBudgetForAnyPressure) {
   const Mesh mesh = unit_square(1.0 / 16);
   const Line line{Point(0.231, 0.0), Point(0.709, 1.0)};
-  FluidParams fluid;
-  fluid.convection = false;
-  fluid.pressure_stabilisation_form = PressureStabilisationForm::projected;
-  FluidSolver solver(mesh, fluid,
-                     {{"left", TractionBoundary{}}, {"right", TractionBoundary{}}, {"bottom", TractionBoundary{}},
-                      {"top", TractionBoundary{}}});
+  FluidSolver solver = projected_stokes_solver(mesh);
   std::mt19937 random(11);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   Eigen::VectorXd state = Eigen::VectorXd::Zero(3 * mesh.num_vertices());
@@ -354,12 +363,7 @@ TEST(ManufacturedJump, TheProjectedFormsEquationsAreItsBudgetForAnyPressure) {
   Eigen::VectorXd jump(enrichment.size());
   for (int k = 0; k < enrichment.size(); ++k) jump[k] = unit(random);
 
-  Eigen::VectorXd fluid_residual = solver.matrix() * state - solver.rhs();
-  for (const auto& b : enrichment.b()) fluid_residual[b.row] += b.value * jump[b.column];
-  for (const auto& [row, value] : enrichment.fluid_rhs()) fluid_residual[row] -= value;
-  Eigen::VectorXd enriched_residual = -enrichment.enriched_rhs();
-  for (const auto& c : enrichment.c()) enriched_residual[c.row] += c.value * state[c.column];
-  for (const auto& d : enrichment.d()) enriched_residual[d.row] += d.value * jump[d.column];
+  const auto [fluid_residual, enriched_residual] = row_residuals(solver, enrichment, state, jump);
   double tested = jump.dot(enriched_residual);
   for (int v = 0; v < mesh.num_vertices(); ++v)
     tested += state[dof::index(v, dof::p)] * fluid_residual[dof::index(v, dof::p)];
