@@ -54,8 +54,8 @@ void FluidSolver::exclude_from_pressure_projection(std::vector<char> triangles) 
 
 void FluidSolver::project_pressure_gradient() {
   projected_gradient_.setZero();
-  projected_vertex_.assign(mesh_.num_vertices(), 0);
   if (params_.pressure_stabilisation_form != PressureStabilisationForm::projected) return;
+  projected_vertex_.assign(mesh_.num_vertices(), 0);
   // Weighted by the stabilisation's own weight c_K |K|, so that grad p - xi is nearly orthogonal
   // to xi in the inner product S uses.
   const KernelParams kp = kernel_params(assembled_inv_dt_);

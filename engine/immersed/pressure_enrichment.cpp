@@ -152,10 +152,8 @@ PressureEnrichment::PressureEnrichment(const FluidSolver& fluid, const std::vect
           if (eb >= 0) enriched_rhs_[eb] += c * t.area * factor(t, e, b) * xi[t.side].dot(k.gradient[b]);
         }
       }
-      for (int a = 0; a < 3; ++a) {
-        const int row = dof::index(tri[a], dof::p);
-        if (!dirichlet[row]) fluid_rhs_.emplace_back(row, c * weighted_xi.dot(k.gradient[a]));
-      }
+      for (int a = 0; a < 3; ++a)  // continuity rows are never Dirichlet rows (B's p rows neither)
+        fluid_rhs_.emplace_back(dof::index(tri[a], dof::p), c * weighted_xi.dot(k.gradient[a]));
     }
     for (int b = 0; b < 3; ++b) {
       const int eb = cut_.enriched_index[tri[b]];

@@ -69,10 +69,11 @@ class PressureEnrichment {
   const std::vector<Entry>& d() const { return d_; }
   // The projected pressure stabilisation per side of the cut triangles (zero with the full form):
   // on each piece T of side s, S_T = c (grad p_T - xi_s, grad q_T), with xi_s the mean of xi at
-  // the triangle's vertices on side s (those the projection touches; none: xi_s = 0, the full
-  // form). Its right-hand side: fluid_rhs() replaces the fluid's whole-triangle c (xi_K, grad q)_K
-  // in the continuity rows (free rows only; to add to the fluid's b), enriched_rhs() is that of
-  // the enriched rows (q = psi_a). Only the step's right-hand side holds them, not a response to
+  // the triangle's vertices on side s (a vertex no projected triangle touches takes the mean of
+  // its side's neighbours in the cut triangles; none at all: xi_s = 0, the full form). Its
+  // right-hand side: fluid_rhs() replaces the fluid's whole-triangle c (xi_K, grad q)_K in the
+  // continuity rows (to add to the fluid's b), enriched_rhs() is that of the enriched rows
+  // (q = psi_a). Only the step's right-hand side holds them, not a response to
   // surface motion alone.
   const std::vector<std::pair<int, double>>& fluid_rhs() const { return fluid_rhs_; }
   const Eigen::VectorXd& enriched_rhs() const { return enriched_rhs_; }
