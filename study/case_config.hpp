@@ -122,9 +122,16 @@ struct TimeConfig {
   bool operator==(const TimeConfig&) const = default;
 };
 
+// Where the vena-contracta quantities are read: one section, held (a Doppler sample volume and a
+// catheter tip), or at every step the extremum over the candidate sections (a continuous-wave
+// Doppler's envelope along its beam, a catheter's pull-back minimum, the narrowest jet).
+enum class VenaContractaKind { peak_flow_section, envelope };
+
 struct SectionsConfig {
   double ventricle_x{}, aorta_x{};  // V, A [cm]
   std::optional<double> doppler_x;  // Doppler sample volume; empty: at the vena contracta
+  VenaContractaKind vena_contracta{};
+  double vena_contracta_tolerance{};  // jet areas this close to the least are minima alike (relative)
   double spacing{};                 // spacing of the vena-contracta candidates [cm]
   int samples{};                    // points per section profile; 0: automatic
   bool operator==(const SectionsConfig&) const = default;

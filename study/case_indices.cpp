@@ -18,6 +18,7 @@
 #include "study/config_rules.hpp"
 #include "study/json_io.hpp"
 #include "study/section_recorder.hpp"
+#include "study/section_waves.hpp"
 #include "study/to_engine.hpp"
 
 namespace study {
@@ -28,39 +29,6 @@ namespace {
 
 using indices::Waveform;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-// The per-section waveforms of the recorded steps.
-struct SectionWaves {
-  Waveform flow_rate, mean_pressure, peak_velocity, jet_area, energy_flux;
-};
-
-// The section waveforms of the steps in [begin, end] (the other rows belong to other cycles).
-std::vector<SectionWaves> split_sections(const SectionPlan& plan, const CsvTable& table, double begin, double end) {
-  std::vector<SectionWaves> waves(plan.x.size());
-  using contract::SectionRecord;
-  const auto& t = contract::column(table, &SectionRecord::t);
-  const auto& x = contract::column(table, &SectionRecord::x);
-  const auto& q = contract::column(table, &SectionRecord::Q);
-  const auto& p = contract::column(table, &SectionRecord::p_mean);
-  const auto& u = contract::column(table, &SectionRecord::u_max);
-  const auto& a = contract::column(table, &SectionRecord::a_jet);
-  const auto& f = contract::column(table, &SectionRecord::energy_flux);
-  for (std::size_t r = 0; r < table.rows(); ++r) {
-    if (t[r] < begin - 1e-9 || t[r] > end + 1e-9) continue;
-    const int s = find_section(plan, x[r]);
-    if (s < 0) throw std::runtime_error(table.file.string() + ": section x = " + engine::to_text(x[r]) + " is not in the plan");
-    SectionWaves& w = waves[s];
-    for (auto [wave, value] : {std::pair{&w.flow_rate, q[r]}, {&w.mean_pressure, p[r]}, {&w.peak_velocity, u[r]},
-                               {&w.jet_area, a[r]}, {&w.energy_flux, f[r]}}) {
-      wave->t.push_back(t[r]);
-      wave->values.push_back(value);
-    }
-  }
-  for (std::size_t s = 0; s < waves.size(); ++s)
-    if (waves[s].flow_rate.t.size() < 2)
-      throw std::runtime_error(table.file.string() + ": fewer than two samples at x = " + engine::to_text(plan.x[s]));
-  return waves;
-}
 
 Waveform squared(const Waveform& w) {
   Waveform s = w;
@@ -106,9 +74,14 @@ double guarded(const char* key, std::vector<std::string>& warnings, F&& f) {
   }
 }
 
+// What an index reads: the sections V and A, and the vena contracta's and the Doppler's waveforms
+// (a section's, an interpolation between two, or the envelope).
 struct Choice {
-  int ventricle, aorta, vena_contracta, doppler;
+  int ventricle, aorta;
+  const SectionWaves *vena_contracta, *doppler;
+  double vc_x;
 };
+
 
 // Every quantity of contract/quantities.hpp that depends on the sections, for one choice of them.
 std::map<std::string, double> section_quantities(const CaseConfig& config, const SectionPlan& plan,
@@ -116,7 +89,7 @@ std::map<std::string, double> section_quantities(const CaseConfig& config, const
                                                  const indices::Ejection& ejection, const Waveform& valve_flow,
                                                  std::vector<std::string>& warnings) {
   const double rho = config.fluid.rho;
-  const SectionWaves &v = w[c.ventricle], &a = w[c.aorta], &vc = w[c.vena_contracta], &d = w[c.doppler];
+  const SectionWaves &v = w[c.ventricle], &a = w[c.aorta], &vc = *c.vena_contracta, &d = *c.doppler;
   const double area_v = section_width(config, plan.x[c.ventricle]);
   const double area_a = section_width(config, plan.x[c.aorta]);
   std::map<std::string, double> q;
@@ -164,7 +137,7 @@ std::map<std::string, double> section_quantities(const CaseConfig& config, const
   q["v_vc_peak"] = indices::ejection_peak(d.peak_velocity, ejection);
   q["v_v_peak"] = indices::ejection_peak(v.peak_velocity, ejection);
   q["dvi"] = q["v_v_peak"] / q["v_vc_peak"];
-  q["vc_x"] = plan.x[c.vena_contracta];
+  q["vc_x"] = c.vc_x;
   // The true energy loss: mechanical energy flux V -> A over ejection per ejected volume.
   const double ejected = indices::ejection_integral(valve_flow, ejection);
   q["el_true"] = (indices::ejection_integral(v.energy_flux, ejection) -
@@ -172,13 +145,6 @@ std::map<std::string, double> section_quantities(const CaseConfig& config, const
   return q;
 }
 
-// The candidate nearest to x (the VC moved by a shift), clipped to the candidates.
-int nearest_candidate(const SectionPlan& plan, double x) {
-  int best = plan.candidates.front();
-  for (int c : plan.candidates)
-    if (std::abs(plan.x[c] - x) < std::abs(plan.x[best] - x)) best = c;
-  return best;
-}
 
 }  // namespace
 
@@ -226,16 +192,21 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
   const auto peak = std::max_element(valve_flow.values.begin(), valve_flow.values.end()) - valve_flow.values.begin();
   std::vector<double> jet_at_peak(plan.x.size());
   for (std::size_t s = 0; s < plan.x.size(); ++s) jet_at_peak[s] = w[s].jet_area.values[peak];
-  const int vc = vena_contracta(plan, jet_at_peak, config.sections.aorta_x);
-  if (vc < 0) throw std::runtime_error("no forward jet downstream of the leaflet at peak flow: no vena contracta");
+  const double vc_x = vena_contracta_x(plan, jet_at_peak, config.sections);
+  if (std::isnan(vc_x)) throw std::runtime_error("no forward jet downstream of the leaflet at peak flow: no vena contracta");
 
-  const Choice base{plan.ventricle, plan.aorta, vc, plan.doppler >= 0 ? plan.doppler : vc};
+  // The vena-contracta waveforms: at vc_x, or the envelope over the candidates.
+  const bool envelope = config.sections.vena_contracta == VenaContractaKind::envelope;
+  const SectionWaves vc_waves = envelope ? envelope_of(plan, w, config.sections.aorta_x) : waves_at(plan, w, vc_x);
+  const SectionWaves* fixed_doppler = plan.doppler >= 0 ? &w[plan.doppler] : nullptr;
+  const Choice base{plan.ventricle, plan.aorta, &vc_waves, fixed_doppler ? fixed_doppler : &vc_waves, vc_x};
   const auto values = section_quantities(config, plan, w, base, ejection, valve_flow, warnings);
   std::vector<std::string> ignored;
   const auto shifted = [&](double sign) {
-    const int vc_shifted = nearest_candidate(plan, plan.x[vc] + sign * plan.shift);
+    // The envelope has no section to shift: only V and A move.
+    const SectionWaves vc_shifted = envelope ? vc_waves : waves_at(plan, w, vc_x + sign * plan.shift);
     const Choice c{sign < 0 ? plan.ventricle_minus : plan.ventricle_plus, sign < 0 ? plan.aorta_minus : plan.aorta_plus,
-                   vc_shifted, plan.doppler >= 0 ? plan.doppler : vc_shifted};
+                   &vc_shifted, fixed_doppler ? fixed_doppler : &vc_shifted, vc_x};
     return section_quantities(config, plan, w, c, ejection, valve_flow, ignored);
   };
   const auto minus = shifted(-1.0), plus = shifted(+1.0);
@@ -284,7 +255,7 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
 
   const double area_v = section_width(config, plan.x[plan.ventricle]);
   const double dynamic = 0.5 * config.fluid.rho *
-                         indices::ejection_mean(squared(w[base.doppler].peak_velocity), ejection);
+                         indices::ejection_mean(squared(base.doppler->peak_velocity), ejection);
   json dimensionless{{"eoa_doppler_over_av", number_or_null(all["eoa_doppler"] / area_v)},
                      {"eoa_gorlin_vc_over_av", number_or_null(all["eoa_gorlin_vc"] / area_v)},
                      {"eoa_gorlin_net_over_av", number_or_null(all["eoa_gorlin_net"] / area_v)},
@@ -352,7 +323,7 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
     }
     // The aorta section must sit on the pressure plateau after the recovery.
     const auto mean_p = [&](int s) { return indices::ejection_mean(w[s].mean_pressure, ejection); };
-    const double recovery = mean_p(plan.aorta) - mean_p(vc);
+    const double recovery = mean_p(plan.aorta) - indices::ejection_mean(vc_waves.mean_pressure, ejection);
     const double further = mean_p(plan.aorta_plus) - mean_p(plan.aorta);
     bool ok = true;
     std::string message = "the pressure has recovered at A";
@@ -370,6 +341,16 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
     quality["warnings"] = warnings;
   }
 
+  // The Doppler: the protocol's section, the vena contracta, or (the envelope) where the peak
+  // velocity is highest at peak flow.
+  double doppler_x = plan.doppler >= 0 ? plan.x[plan.doppler] : vc_x;
+  if (envelope && plan.doppler < 0) {
+    int fastest = plan.candidates.front();
+    for (int c : plan.candidates)
+      if (plan.x[c] <= config.sections.aorta_x + 1e-12 && w[c].peak_velocity.values[peak] > w[fastest].peak_velocity.values[peak])
+        fastest = c;
+    doppler_x = plan.x[fastest];
+  }
   const auto& q_t = valve_flow.t;
   json result{{"schema_version", 1},
               {"last_cycle", {{"begin", cycle_begin}, {"end", t_end}}},
@@ -379,8 +360,8 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
               {"sections",
                {{"ventricle_x", plan.x[plan.ventricle]},
                 {"aorta_x", plan.x[plan.aorta]},
-                {"vena_contracta_x", plan.x[vc]},
-                {"doppler_x", plan.x[base.doppler]},
+                {"vena_contracta_x", vc_x},
+                {"doppler_x", doppler_x},
                 {"valve_x", plan.x[plan.valve]}}},
               {"areas",
                {{"ventricle", area_v},

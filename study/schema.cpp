@@ -281,6 +281,20 @@ std::vector<Parameter> build_schema() {
       number_or_null(&C::sections, &SectionsConfig::doppler_x,
                      {"sections.doppler_x", nullptr, "(0, inf)", "cm", "Doppler sample volume; null: at the vena contracta",
                       "< geometry.length"}),
+      choice(&C::sections, &SectionsConfig::vena_contracta,
+             {{"peak_flow_section", VenaContractaKind::peak_flow_section}, {"envelope", VenaContractaKind::envelope}},
+             {"sections.vena_contracta", "peak_flow_section", "", "",
+              "where the vena-contracta quantities are read: at the candidate section of smallest jet area at peak flow, "
+              "held over the cycle (peak_flow_section, the paper's); or at every step the extremum over the candidate "
+              "sections up to A (envelope): the highest peak velocity (a continuous-wave Doppler's envelope along its "
+              "beam), the lowest section-mean pressure (a catheter pulled back through the jet) and the smallest jet "
+              "area. The envelope does not jump between near-equal jet-area minima (docs/results.md)"}),
+      number(&C::sections, &SectionsConfig::vena_contracta_tolerance,
+             {"sections.vena_contracta_tolerance", 0.0, "[0, 0.1]", "1",
+              "jet areas within about this fraction of the least count as minima alike: the vena contracta is the "
+              "candidate nearest to the centroid of the candidates weighted by exp(-(a - a_min)/(tolerance a_min)), "
+              "which moves continuously where an argmin jumps between near-equal minima (0: the argmin; "
+              "docs/results.md)"}),
       number(&C::sections, &SectionsConfig::spacing,
              {"sections.spacing", 0.05, "(0, 1]", "cm", "spacing of the vena-contracta candidate sections"}),
       integer(&C::sections, &SectionsConfig::samples,

@@ -24,6 +24,13 @@ double snap(double x) { return std::round(x * 1e9) / 1e9; }
 
 }  // namespace
 
+int nearest_candidate(const SectionPlan& plan, double x) {
+  int best = plan.candidates.front();
+  for (int c : plan.candidates)
+    if (std::abs(plan.x[c] - x) < std::abs(plan.x[best] - x)) best = c;
+  return best;
+}
+
 int find_section(const SectionPlan& plan, double x) {
   for (std::size_t i = 0; i < plan.x.size(); ++i)
     if (std::abs(plan.x[i] - x) <= 1e-12 * std::max(1.0, std::abs(x))) return static_cast<int>(i);

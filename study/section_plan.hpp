@@ -22,6 +22,9 @@ struct SectionPlan {
 
 SectionPlan plan_sections(const CaseConfig& config);
 
+// The vena-contracta candidate nearest to x.
+int nearest_candidate(const SectionPlan& plan, double x);
+
 // Index of the section at abscissa x (exact match within 1e-12); -1 when absent.
 int find_section(const SectionPlan& plan, double x);
 

@@ -20,13 +20,22 @@ indices::SectionProfile full_profile(const engine::SectionSample& s) {
 
 }  // namespace
 
-int vena_contracta(const SectionPlan& plan, std::span<const double> jet_areas, double aorta_x) {
-  int best = -1;
-  for (int c : plan.candidates) {
-    if (plan.x[c] > aorta_x + 1e-12 || !(jet_areas[c] > 0.0)) continue;
-    if (best < 0 || jet_areas[c] < jet_areas[best]) best = c;
+double vena_contracta_x(const SectionPlan& plan, std::span<const double> jet_areas, const SectionsConfig& sections) {
+  std::vector<int> eligible;
+  for (int c : plan.candidates)
+    if (plan.x[c] <= sections.aorta_x + 1e-12 && jet_areas[c] > 0.0) eligible.push_back(c);
+  if (eligible.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const int least = *std::min_element(eligible.begin(), eligible.end(),
+                                      [&](int a, int b) { return jet_areas[a] < jet_areas[b]; });
+  const double tolerance = sections.vena_contracta_tolerance;
+  if (!(tolerance > 0.0)) return plan.x[least];
+  double weighted = 0.0, total = 0.0;
+  for (int c : eligible) {
+    const double w = std::exp(-(jet_areas[c] - jet_areas[least]) / (tolerance * jet_areas[least]));
+    weighted += w * plan.x[c];
+    total += w;
   }
-  return best;
+  return weighted / total;
 }
 
 SectionRecorder::SectionRecorder(std::filesystem::path folder, const CaseConfig& config, SectionPlan plan,
@@ -116,7 +125,8 @@ void SectionRecorder::on_step(const engine::StepView& step) {
 void SectionRecorder::write_profiles() const {
   contract::CsvWriter csv(folder_ / "profiles.csv", contract::columns_of<contract::ProfileRecord>());
   if (!peak_profiles_.empty()) {
-    const int vc = vena_contracta(plan_, peak_jet_areas_, config_.sections.aorta_x);
+    const double vc_x = vena_contracta_x(plan_, peak_jet_areas_, config_.sections);
+    const int vc = std::isnan(vc_x) ? -1 : nearest_candidate(plan_, vc_x);
     for (int section : {plan_.ventricle, vc, plan_.aorta}) {
       if (section < 0) continue;
       const engine::SectionSample& s = peak_profiles_[section];

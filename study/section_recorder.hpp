@@ -19,9 +19,12 @@
 
 namespace study {
 
-// The vena contracta among the plan's candidates up to the aorta: argmin of the jet area
-// (candidates without forward flow are skipped); -1 when none has forward flow.
-int vena_contracta(const SectionPlan& plan, std::span<const double> jet_areas, double aorta_x);
+// The vena contracta's abscissa among the plan's candidates up to the aorta (candidates without
+// forward flow are skipped; NaN when none has forward flow): the argmin of the jet area, or with a
+// tolerance the centroid of the candidates weighted by exp(-(a - a_min)/(tol a_min)). A flat
+// minimum's argmin jumps from one end to the other with a small change of the flow; the centroid
+// moves continuously.
+double vena_contracta_x(const SectionPlan& plan, std::span<const double> jet_areas, const SectionsConfig& sections);
 
 class SectionRecorder final : public engine::Observer {
  public:

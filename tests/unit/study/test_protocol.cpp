@@ -197,11 +197,13 @@ TEST(Resolve, EveryKeyPresent) {
   const json j = study::to_json(study::default_config());
   const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 6},     {"fluid", 9},   {"inlet", 12},
                                                        {"valve", 11},   {"coupling", 7}, {"surface", 2}, {"time", 8},
-                                                       {"sections", 5}, {"output", 2},   {"limits", 2},
+                                                       {"sections", 7}, {"output", 2},   {"limits", 2},
                                                        {"uncertainty", 3}, {"reference", 2}};
   EXPECT_EQ(j.size(), 13u);
   for (const auto& [section, n] : sizes) EXPECT_EQ(j.at(section).size(), n) << section;
   EXPECT_TRUE(j["sections"]["doppler_x"].is_null());
+  EXPECT_EQ(j["sections"]["vena_contracta"], "peak_flow_section");  // the paper's: the argmin, held
+  EXPECT_EQ(j["sections"]["vena_contracta_tolerance"], 0.0);
   EXPECT_EQ(j["valve"]["mode"], "free");
   EXPECT_EQ(j["coupling"]["scheme"], "geometry_explicit");
   EXPECT_TRUE(j["time"]["cycles"].is_number_integer());
@@ -643,6 +645,10 @@ TEST(ProtocolErrors, SectionsOutputLimits) {
   EXPECT_ERROR(one_case({{"sections", {{"aorta_x", 6}}}}), "cases[0].sections.aorta_x = 6: must lie in (2.8, 6)");
   EXPECT_ERROR(one_case({{"sections", {{"doppler_x", 7}}}}), "cases[0].sections.doppler_x = 7: must lie in (0, 6)");
   EXPECT_ERROR(one_case({{"sections", {{"spacing", 0}}}}), "cases[0].sections.spacing = 0: must lie in (0, 1]");
+  EXPECT_ERROR(one_case({{"sections", {{"vena_contracta_tolerance", 0.2}}}}),
+               "cases[0].sections.vena_contracta_tolerance = 0.2: must lie in [0, 0.1]");
+  EXPECT_ERROR(one_case({{"sections", {{"vena_contracta", "cw"}}}}),
+               "cases[0].sections.vena_contracta = \"cw\": must be one of \"peak_flow_section\", \"envelope\"");
   EXPECT_ERROR(one_case({{"sections", {{"samples", 2}}}}), "cases[0].sections.samples = 2: must be 0 (automatic) or at least 3");
   EXPECT_EQ(error_of(one_case({{"sections", {{"samples", 3}}}})), "");
   EXPECT_ERROR(one_case({{"output", {{"snapshot_times", {1.0, 5.0}}}}}),
