@@ -82,7 +82,6 @@ struct Choice {
   double vc_x;
 };
 
-
 // Every quantity of contract/quantities.hpp that depends on the sections, for one choice of them.
 std::map<std::string, double> section_quantities(const CaseConfig& config, const SectionPlan& plan,
                                                  const std::vector<SectionWaves>& w, const Choice& c,
@@ -144,7 +143,6 @@ std::map<std::string, double> section_quantities(const CaseConfig& config, const
                   indices::ejection_integral(a.energy_flux, ejection)) / ejected;
   return q;
 }
-
 
 }  // namespace
 
