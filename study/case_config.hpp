@@ -24,6 +24,7 @@ struct GeometryConfig {
 struct MeshConfig {
   double h{};                                     // nominal cell size [cm]
   double refine_begin{}, refine_end{}, refinement{};  // cells of h / refinement on [begin, end]
+  double refine_y_end{};  // > 0: the rows up to this fraction of the local height refined too
   // > 1: a Gmsh mesh with cells of h / leaflet_refinement in the leaflet's sweep widened by
   // leaflet_margin [cm] (engine::LeafletRegion).
   double leaflet_refinement{}, leaflet_margin{};

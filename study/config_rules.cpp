@@ -45,6 +45,8 @@ void geometry_rules(const Resolver& r, CaseConfig& c) {
            "must be 1 when mesh.refinement > 1 (the graded band is the structured mesh's; choose one)");
   if (m.leaflet_refinement > 1 && c.valve.mode == ValveMode::none)
     r.fail("mesh", "leaflet_refinement", m.leaflet_refinement, "refines about the leaflet: it needs a valve (valve.mode)");
+  if (m.refine_y_end > 0 && !(m.refinement > 1))
+    r.fail("mesh", "refine_y_end", m.refine_y_end, "refines the rows by mesh.refinement: it needs mesh.refinement > 1");
   if (m.refinement > 1) {
     in_range(r, "mesh", "refine_begin", m.refine_begin, 0, false, g.length, true, "inside the channel");
     in_range(r, "mesh", "refine_end", m.refine_end, m.refine_begin, true, g.length, false,

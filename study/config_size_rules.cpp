@@ -41,7 +41,8 @@ double widest_wall(const GeometryConfig& g) {
 }  // namespace
 
 // Cells of the structured half channel: length / h columns plus the refined region's extra ones
-// (its blends of 0.5 cm on each side counted as refined), widest wall / h rows, two triangles each.
+// (its blends of 0.5 cm on each side counted as refined), widest wall / h rows plus the refined
+// rows' extra ones (their blend of a tenth of the height counted as refined), two triangles each.
 // A leaflet-refined Gmsh mesh: about 2.3 triangles per h^2 of area (equilateral cells of side h),
 // r^2 times that over the sweep widened by the margin and half the growth back to h (rate 0.2).
 double estimated_triangles(const CaseConfig& c) {
@@ -53,8 +54,12 @@ double estimated_triangles(const CaseConfig& c) {
     return per_area * (c.geometry.length * widest_wall(c.geometry) + fine_area * (r * r - 1.0));
   }
   double columns = c.geometry.length / m.h;
-  if (m.refinement > 1) columns += (m.refine_end - m.refine_begin + 1.0) * (m.refinement - 1) / m.h;
-  return 2.0 * columns * std::ceil(widest_wall(c.geometry) / m.h);
+  double rows = std::ceil(widest_wall(c.geometry) / m.h);
+  if (m.refinement > 1) {
+    columns += (m.refine_end - m.refine_begin + 1.0) * (m.refinement - 1) / m.h;
+    if (m.refine_y_end > 0) rows += std::min(1.0, m.refine_y_end + 0.1) * widest_wall(c.geometry) * (m.refinement - 1) / m.h;
+  }
+  return 2.0 * columns * rows;
 }
 
 void size_rules(const Resolver& r, const CaseConfig& c) {

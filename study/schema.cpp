@@ -142,6 +142,13 @@ std::vector<Parameter> build_schema() {
              {"mesh.refine_begin", 0.0, "[0, inf)", "cm", "start of the refined region", "< geometry.length when refinement > 1"}),
       number(&C::mesh, &MeshConfig::refine_end,
              {"mesh.refine_end", 0.0, "[0, inf)", "cm", "end of the refined region", "in (refine_begin, geometry.length] when refinement > 1"}),
+      number(&C::mesh, &MeshConfig::refine_y_end,
+             {"mesh.refine_y_end", 0.0, "[0, 1]", "1",
+              "with mesh.refinement > 1, the rows from the axis up to this fraction of the local channel height get "
+              "cells h / refinement high too, blending back to h over a tenth of the height; the rows are the "
+              "structured mesh's, so they are refined along the whole channel (0: the band refines x only, its "
+              "cells h / refinement wide and h high)",
+              "0 unless mesh.refinement > 1"}),
       number(&C::mesh, &MeshConfig::leaflet_refinement,
              {"mesh.leaflet_refinement", 1.0, "[1, 64]", "1",
               "> 1: an unstructured Gmsh mesh with cells of h / leaflet_refinement where the leaflet lives (its quarter-disc sweep widened by leaflet_margin), growing back to h",

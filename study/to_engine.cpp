@@ -36,6 +36,8 @@ engine::ChannelMeshParams mesh_of(const CaseConfig& c) {
   p.h = c.mesh.h;
   if (c.mesh.refinement > 1.0)
     p.x_refinement = engine::GradedRegion{c.mesh.refine_begin, c.mesh.refine_end, c.mesh.refinement, 0.5};
+  if (c.mesh.refinement > 1.0 && c.mesh.refine_y_end > 0.0)
+    p.y_refinement = engine::GradedRegion{0.0, c.mesh.refine_y_end, c.mesh.refinement, 0.1};
   if (c.mesh.leaflet_refinement > 1.0)
     p.leaflet_region = engine::LeafletRegion{.hinge = engine::Point(c.valve.hinge_x, c.valve.hinge_y),
                                              .length = c.valve.length,
@@ -109,13 +111,15 @@ engine::FsiParams coupling_of(const CaseConfig& c) {
 }
 
 // Engine parameter names that are not the protocol's: engine name -> protocol path.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 27> kRenamed{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 29> kRenamed{{
     {"mesh.length", "geometry.length"},
     {"mesh.height", "geometry.height"},
     {"mesh.wall_profile", "geometry.sinus_amplitude"},
     {"mesh.x_refinement.begin", "mesh.refine_begin"},
     {"mesh.x_refinement.end", "mesh.refine_end"},
     {"mesh.x_refinement.refinement", "mesh.refinement"},
+    {"mesh.y_refinement.end", "mesh.refine_y_end"},
+    {"mesh.y_refinement.refinement", "mesh.refinement"},
     {"mesh.leaflet_region.refinement", "mesh.leaflet_refinement"},
     {"mesh.leaflet_region.margin", "mesh.leaflet_margin"},
     {"mesh.leaflet_region.hinge", "valve.hinge_x"},

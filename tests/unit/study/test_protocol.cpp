@@ -9,6 +9,8 @@
 
 #include "study/protocol.hpp"
 #include "study/to_engine.hpp"
+#include "study/config_rules.hpp"
+#include "engine/mesh/structured_mesher.hpp"
 
 namespace {
 
@@ -195,7 +197,7 @@ TEST(ShippedProtocol, RoundTripOfEveryCase) {
 
 TEST(Resolve, EveryKeyPresent) {
   const json j = study::to_json(study::default_config());
-  const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 6},     {"fluid", 9},   {"inlet", 12},
+  const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 7},     {"fluid", 9},   {"inlet", 12},
                                                        {"valve", 11},   {"coupling", 7}, {"surface", 2}, {"time", 8},
                                                        {"sections", 7}, {"output", 2},   {"limits", 2},
                                                        {"uncertainty", 3}, {"reference", 2}};
@@ -539,6 +541,10 @@ TEST(ProtocolErrors, MeshAndFluid) {
   EXPECT_ERROR(one_case({{"mesh", {{"refinement", 2}, {"refine_begin", 3}, {"refine_end", 3}}}}),
                "cases[0].mesh.refine_end = 3: must lie in (3, 6]");
   EXPECT_EQ(error_of(one_case({{"mesh", {{"refinement", 1}, {"refine_begin", 3}, {"refine_end", 1}}}})), "");
+  EXPECT_ERROR(one_case({{"mesh", {{"refine_y_end", 1.5}}}}), "cases[0].mesh.refine_y_end = 1.5: must lie in [0, 1]");
+  EXPECT_ERROR(one_case({{"mesh", {{"refine_y_end", 0.5}}}}),
+               "cases[0].mesh.refine_y_end = 0.5: refines the rows by mesh.refinement: it needs mesh.refinement > 1");
+  EXPECT_EQ(error_of(one_case({{"mesh", {{"refinement", 2}, {"refine_begin", 1}, {"refine_end", 3}, {"refine_y_end", 0.5}}}})), "");
   EXPECT_ERROR(one_case({{"mesh", {{"leaflet_refinement", 0.5}}}}),
                "cases[0].mesh.leaflet_refinement = 0.5: must lie in [1, 64]");
   EXPECT_ERROR(one_case({{"mesh", {{"leaflet_margin", -0.1}}}}), "cases[0].mesh.leaflet_margin = -0.1: must lie in [0, 1]");
@@ -828,4 +834,31 @@ TEST(Resolve, TheAugmentedSolveReachesTheEngine) {
   EXPECT_EQ(study::to_case_input(by_default, {}).coupling.augmented_solve, engine::AugmentedSolve::bordered);
   const auto monolithic = study::config_from_json({{"coupling", {{"augmented_solve", "monolithic"}}}}, "x");
   EXPECT_EQ(study::to_case_input(monolithic, {}).coupling.augmented_solve, engine::AugmentedSolve::monolithic);
+}
+
+// mesh.refine_y_end reaches the mesh: with the band refined by 2, the rows from the axis up to
+// 0.6 of the height are h/2 high (the lowest row of the built mesh), the top row h high; without
+// it every row is h high. The protocol's size estimate holds the mesh built (within 15 %).
+TEST(Resolve, TheRefinedRowsReachTheMesh) {
+  const json band = {{"mesh", {{"h", 0.0625}, {"refinement", 2}, {"refine_begin", 1.5}, {"refine_end", 3.5}}}};
+  json rows = band;
+  rows["mesh"]["refine_y_end"] = 0.6;
+  const auto lowest_and_top_row = [](const json& config) {
+    const engine::Mesh mesh = engine::make_half_channel(study::to_case_input(study::config_from_json(config, "x"), {}).mesh);
+    double lowest = 1e300, highest = -1e300;
+    for (int v = 0; v < mesh.num_vertices(); ++v) {
+      const double y = mesh.vertices[v].y();
+      if (y > 1e-12) lowest = std::min(lowest, y);
+      if (y < 1.0 - 1e-12) highest = std::max(highest, y);
+    }
+    return std::tuple{lowest, 1.0 - highest, mesh.num_triangles()};
+  };
+  const auto [band_lowest, band_top, band_triangles] = lowest_and_top_row(band);
+  const auto [rows_lowest, rows_top, rows_triangles] = lowest_and_top_row(rows);
+  EXPECT_NEAR(band_lowest, 0.0625, 1e-9);
+  EXPECT_NEAR(rows_lowest, 0.03125, 0.002);
+  EXPECT_NEAR(rows_top, 0.0625, 0.004);
+  EXPECT_GT(rows_triangles, 1.5 * band_triangles);
+  const double estimate = study::detail::estimated_triangles(study::config_from_json(rows, "x"));
+  EXPECT_NEAR(estimate / rows_triangles, 1.0, 0.15) << estimate << " " << rows_triangles;
 }
