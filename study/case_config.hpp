@@ -104,6 +104,7 @@ enum class TipRuleKind { extended, tip_element, crack };
 struct SurfaceConfig {
   PressureJumpKind pressure_jump{};  // heaviside: enriched pressure; none: the paper's continuous P1
   TipRuleKind tip_rule{};            // the enrichment at the free tip
+  double spacing_factor{};           // multiplier points about this many local cell sizes apart
   bool operator==(const SurfaceConfig&) const = default;
 };
 

@@ -255,6 +255,12 @@ std::vector<Parameter> build_schema() {
              {{"extended", TipRuleKind::extended}, {"tip_element", TipRuleKind::tip_element}, {"crack", TipRuleKind::crack}},
              {"surface.tip_rule", "extended", "", "",
               "heaviside at the free tip: the tip triangle cut by the leaflet's line (extended), not enriched (tip_element), or its nodes not enriched (crack)"}),
+      number(&C::surface, &SurfaceConfig::spacing_factor,
+             {"surface.spacing_factor", 1.5, "[0.5, 10]", "1",
+              "the multiplier points lie about this many local cell sizes apart along the surface (the local size: the "
+              "mean of sqrt(2 × area) of the triangles the surface crosses; about 1 gave oscillating multipliers, SPEC "
+              "§2). On cells much longer one way than the other (mesh.refinement without refine_y_end, or the converse) "
+              "two points may fall in one cell: the run then fails naming them, and a larger factor is the remedy"}),
       // time
       choice(&C::time, &TimeConfig::mode, {{"transient", TimeMode::transient}, {"steady", TimeMode::steady}},
              {"time.mode", "transient", "", "", "time stepping, or one steady Stokes solve",

@@ -101,6 +101,7 @@ engine::FsiParams coupling_of(const CaseConfig& c) {
   p.augmented_solve = k.augmented_solve == AugmentedSolveKind::bordered ? engine::AugmentedSolve::bordered
                                                                         : engine::AugmentedSolve::monolithic;
   p.coupling.constant_relaxation = k.relaxation;
+  p.spacing_factor = c.surface.spacing_factor;
   p.coupling.aitken.initial_relaxation = k.relaxation;
   p.enrichment.jump = c.surface.pressure_jump == PressureJumpKind::heaviside ? engine::PressureJump::heaviside
                                                                              : engine::PressureJump::none;
@@ -144,12 +145,12 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 29> kRenamed
 }};
 
 // Engine names that are protocol paths as they are.
-constexpr std::array<std::string_view, 17> kSame{{"mesh.h", "fluid.rho", "fluid.eta", "fluid.convection",
+constexpr std::array<std::string_view, 18> kSame{{"mesh.h", "fluid.rho", "fluid.eta", "fluid.convection",
                                                   "fluid.pressure_stabilisation", "valve.length", "valve.inertia",
                                                   "valve.block_deg", "valve.max_deg", "valve.theta0_deg",
                                                   "valve.mode", "coupling.absolute_tolerance",
                                                   "coupling.max_iterations", "time.dt", "output.checkpoint_every",
-                                                  "coupling.acceleration", "valve.hinge_x"}};
+                                                  "coupling.acceleration", "valve.hinge_x", "surface.spacing_factor"}};
 
 }  // namespace
 

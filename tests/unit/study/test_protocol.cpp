@@ -198,7 +198,7 @@ TEST(ShippedProtocol, RoundTripOfEveryCase) {
 TEST(Resolve, EveryKeyPresent) {
   const json j = study::to_json(study::default_config());
   const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 7},     {"fluid", 9},   {"inlet", 12},
-                                                       {"valve", 11},   {"coupling", 7}, {"surface", 2}, {"time", 8},
+                                                       {"valve", 11},   {"coupling", 7}, {"surface", 3}, {"time", 8},
                                                        {"sections", 7}, {"output", 2},   {"limits", 2},
                                                        {"uncertainty", 3}, {"reference", 2}};
   EXPECT_EQ(j.size(), 13u);
@@ -651,6 +651,7 @@ TEST(ProtocolErrors, SectionsOutputLimits) {
   EXPECT_ERROR(one_case({{"sections", {{"aorta_x", 6}}}}), "cases[0].sections.aorta_x = 6: must lie in (2.8, 6)");
   EXPECT_ERROR(one_case({{"sections", {{"doppler_x", 7}}}}), "cases[0].sections.doppler_x = 7: must lie in (0, 6)");
   EXPECT_ERROR(one_case({{"sections", {{"spacing", 0}}}}), "cases[0].sections.spacing = 0: must lie in (0, 1]");
+  EXPECT_ERROR(one_case({{"surface", {{"spacing_factor", 0.2}}}}), "cases[0].surface.spacing_factor = 0.2: must lie in [0.5, 10]");
   EXPECT_ERROR(one_case({{"sections", {{"vena_contracta_tolerance", 0.2}}}}),
                "cases[0].sections.vena_contracta_tolerance = 0.2: must lie in [0, 0.1]");
   EXPECT_ERROR(one_case({{"sections", {{"vena_contracta", "cw"}}}}),
