@@ -20,7 +20,7 @@ import tempfile
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("case_folder")
-    parser.add_argument("sections", help="JSON object of sections keys, e.g. '{\"doppler_x\": 3.4}'")
+    parser.add_argument("sections", help="JSON object of sections keys, e.g. '{\"vena_contracta\": \"envelope\"}'")
     parser.add_argument("--mean", type=int, default=0, help="print the mean of the last N cycles instead")
     parser.add_argument("--study", default=os.path.join(os.path.dirname(__file__), "..", "build", "study", "study"))
     args = parser.parse_args()
@@ -41,10 +41,16 @@ def main():
         if run.returncode != 0:
             sys.exit(run.stderr.strip() or f"{args.study} cycles failed with exit code {run.returncode}")
         table = run.stdout
+    rows = list(csv.DictReader(io.StringIO(table)))
+    if not rows:
+        # `study cycles` skips a cycle it cannot compute; none computed means the keys ask for data
+        # the run did not record (e.g. a doppler_x that is not one of its sections).
+        sys.exit("no cycle's indices could be computed with " + args.sections + " (a doppler_x must be one of "
+                 "the run's sections: the open tip's abscissa plus multiples of sections.spacing)")
     if args.mean <= 0:
         sys.stdout.write(table)
         return
-    rows = list(csv.DictReader(io.StringIO(table)))[-args.mean:]
+    rows = rows[-args.mean:]
     if len(rows) < args.mean:
         sys.exit(f"only {len(rows)} recorded cycles, fewer than --mean {args.mean}")
     print("quantity,mean of cycles " + " ".join(r["cycle"] for r in rows))

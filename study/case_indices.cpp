@@ -201,8 +201,12 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
   const auto values = section_quantities(config, plan, w, base, ejection, valve_flow, warnings);
   std::vector<std::string> ignored;
   const auto shifted = [&](double sign) {
-    // The envelope has no section to shift: only V and A move.
-    const SectionWaves vc_shifted = envelope ? vc_waves : waves_at(plan, w, vc_x + sign * plan.shift);
+    // The envelope has no section to shift: only V and A move. The argmin's shift goes to the
+    // nearest candidate (the paper's rule), a centroid's is interpolated like the centroid.
+    const double x = vc_x + sign * plan.shift;
+    const SectionWaves vc_shifted = envelope                                      ? vc_waves
+                                    : config.sections.vena_contracta_tolerance > 0 ? waves_at(plan, w, x)
+                                                                                   : w[nearest_candidate(plan, x)];
     const Choice c{sign < 0 ? plan.ventricle_minus : plan.ventricle_plus, sign < 0 ? plan.aorta_minus : plan.aorta_plus,
                    &vc_shifted, fixed_doppler ? fixed_doppler : &vc_shifted, vc_x};
     return section_quantities(config, plan, w, c, ejection, valve_flow, ignored);
@@ -321,7 +325,10 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
     }
     // The aorta section must sit on the pressure plateau after the recovery.
     const auto mean_p = [&](int s) { return indices::ejection_mean(w[s].mean_pressure, ejection); };
-    const double recovery = mean_p(plan.aorta) - indices::ejection_mean(vc_waves.mean_pressure, ejection);
+    // From the vena contracta's section, also with the envelope (whose lowest pressure travels
+    // with the jet's head, up to A).
+    const double recovery =
+        mean_p(plan.aorta) - indices::ejection_mean(waves_at(plan, w, vc_x).mean_pressure, ejection);
     const double further = mean_p(plan.aorta_plus) - mean_p(plan.aorta);
     bool ok = true;
     std::string message = "the pressure has recovered at A";

@@ -300,14 +300,15 @@ std::vector<Parameter> build_schema() {
               "where the vena-contracta quantities are read: at the candidate section of smallest jet area at peak flow, "
               "held over the cycle (peak_flow_section, the paper's); or at every step the extremum over the candidate "
               "sections up to A (envelope): the highest peak velocity (a continuous-wave Doppler's envelope along its "
-              "beam), the lowest section-mean pressure (a catheter pulled back through the jet) and the smallest jet "
-              "area. The envelope does not jump between near-equal jet-area minima (docs/results.md)"}),
+              "beam), the lowest section-mean pressure (a catheter pulled back through the jet) and the smallest positive "
+              "jet area. The envelope does not jump between near-equal jet-area minima (docs/results.md)"}),
       number(&C::sections, &SectionsConfig::vena_contracta_tolerance,
              {"sections.vena_contracta_tolerance", 0.0, "[0, 0.1]", "1",
               "jet areas within about this fraction of the least count as minima alike: the vena contracta is the "
-              "candidate nearest to the centroid of the candidates weighted by exp(-(a - a_min)/(tolerance a_min)), "
-              "which moves continuously where an argmin jumps between near-equal minima (0: the argmin; "
-              "docs/results.md)"}),
+              "centroid of the dip about the argmin (the adjacent candidates with a <= (1 + 5 tolerance) a_min) "
+              "weighted by exp(-(a - a_min)/(tolerance a_min)), its waveforms interpolated between the two "
+              "candidates about it; it moves continuously where an argmin jumps between near-equal minima (0: the "
+              "argmin; docs/results.md)"}),
       number(&C::sections, &SectionsConfig::spacing,
              {"sections.spacing", 0.05, "(0, 1]", "cm", "spacing of the vena-contracta candidate sections"}),
       integer(&C::sections, &SectionsConfig::samples,

@@ -21,9 +21,10 @@ namespace study {
 
 // The vena contracta's abscissa among the plan's candidates up to the aorta (candidates without
 // forward flow are skipped; NaN when none has forward flow): the argmin of the jet area, or with a
-// tolerance the centroid of the candidates weighted by exp(-(a - a_min)/(tol a_min)). A flat
-// minimum's argmin jumps from one end to the other with a small change of the flow; the centroid
-// moves continuously.
+// tolerance the centroid of the dip about the argmin (the adjacent candidates with a <= (1 + 5 tol)
+// a_min) weighted by exp(-(a - a_min)/(tol a_min)). A flat minimum's argmin jumps from one end to
+// the other with a small change of the flow; the centroid moves continuously. Two dips apart,
+// beyond a bump higher than 5 tol, stay two minima: the argmin's dip is taken.
 double vena_contracta_x(const SectionPlan& plan, std::span<const double> jet_areas, const SectionsConfig& sections);
 
 class SectionRecorder final : public engine::Observer {

@@ -38,9 +38,16 @@ std::vector<SectionWaves> split_sections(const SectionPlan& plan, const contract
       wave->values.push_back(value);
     }
   }
-  for (std::size_t s = 0; s < waves.size(); ++s)
+  for (std::size_t s = 0; s < waves.size(); ++s) {
     if (waves[s].flow_rate.t.size() < 2)
       throw std::runtime_error(table.file.string() + ": fewer than two samples at x = " + engine::to_text(plan.x[s]));
+    // Every section holds the same steps (the vena-contracta waveforms combine them step by step).
+    if (waves[s].flow_rate.t != waves.front().flow_rate.t)
+      throw std::runtime_error(table.file.string() + ": the section at x = " + engine::to_text(plan.x[s]) + " has " +
+                               std::to_string(waves[s].flow_rate.t.size()) + " samples in the cycle, the one at x = " +
+                               engine::to_text(plan.x.front()) + " " + std::to_string(waves.front().flow_rate.t.size()) +
+                               " (or at other times): sections.csv is incomplete");
+  }
   return waves;
 }
 
@@ -71,15 +78,18 @@ SectionWaves envelope_of(const SectionPlan& plan, const std::vector<SectionWaves
   for (Waveform* wave : {&e.flow_rate, &e.energy_flux}) std::fill(wave->values.begin(), wave->values.end(), nan);
   for (std::size_t k = 0; k < e.peak_velocity.t.size(); ++k) {
     double u = -std::numeric_limits<double>::infinity(), p = std::numeric_limits<double>::infinity(), a = p;
+    bool undefined = false;  // a NaN sample makes the step's extremum NaN, as a section's would be
     for (int c : plan.candidates) {
       if (plan.x[c] > aorta_x + 1e-12) continue;
-      u = std::max(u, w[c].peak_velocity.values[k]);
-      p = std::min(p, w[c].mean_pressure.values[k]);
-      if (w[c].jet_area.values[k] > 0.0) a = std::min(a, w[c].jet_area.values[k]);
+      const double uc = w[c].peak_velocity.values[k], pc = w[c].mean_pressure.values[k], ac = w[c].jet_area.values[k];
+      undefined = undefined || std::isnan(uc) || std::isnan(pc) || std::isnan(ac);
+      u = std::max(u, uc);
+      p = std::min(p, pc);
+      if (ac > 0.0) a = std::min(a, ac);
     }
-    e.peak_velocity.values[k] = u;
-    e.mean_pressure.values[k] = p;
-    e.jet_area.values[k] = std::isfinite(a) ? a : 0.0;
+    e.peak_velocity.values[k] = undefined ? nan : u;
+    e.mean_pressure.values[k] = undefined ? nan : p;
+    e.jet_area.values[k] = undefined ? nan : std::isfinite(a) ? a : 0.0;
   }
   return e;
 }

@@ -3,11 +3,11 @@
 // test_study_contract.cpp, its 84° case): the indices are recomputed from the same sections.csv
 // and series.csv under each rule, so every difference is the rule's.
 // - Without a tolerance the vena contracta is a candidate section and the indices are the run's.
-// - A tolerance near 0 gives them back (the rule is continuous at 0); with a tolerance the
-//   vena contracta sits between candidates and its waveforms are interpolated.
+// - With a tolerance the vena contracta sits between candidates and its waveforms are
+//   interpolated (an index linear in them is the blend of the two candidates').
 // - The envelope takes at every step the extremum over the candidates up to A: its peak jet
 //   velocity is the largest of the candidates' (a maximum over time and sections in either
-//   order), its catheter gradient is at least the section's, its true jet area at most.
+//   order), its catheter gradient is at least the section's.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -83,27 +83,34 @@ TEST_F(VenaContractaRules, WithoutToleranceTheIndicesAreTheRunsAndTheSectionIsAC
   EXPECT_GE(find_section(plan, x), 0) << x;
 }
 
-// A tolerance of 1e-9 gives the indices of the argmin to 1e-9 (relative); 0.05 moves the vena
-// contracta off the candidates (their spacing is 0.05 cm; the area varies by more than 5 % over
-// the candidates, so the centroid is not their middle) and changes the indices continuously: by
-// less than the shift of the section by a quarter leaflet length does (the minus/plus values).
-TEST_F(VenaContractaRules, TheToleranceIsContinuousAtZeroAndInterpolatesBetweenCandidates) {
+// With a tolerance of 0.05 the vena contracta sits off the candidates (their spacing is 0.05 cm,
+// and the jet area is not flat to 5 % over them), and its waveforms are interpolated between the
+// two about it. Checked through an index linear in the Doppler's waveform: 1/eoa_doppler =
+// VTI_VC / (A_V VTI_V). With the Doppler read at the two candidates one at a time
+// (sections.doppler_x), the centroid's 1/eoa_doppler is theirs blended by the position, to
+// round-off (1e-12 relative).
+TEST_F(VenaContractaRules, WithAToleranceTheWaveformsAreInterpolatedBetweenCandidates) {
   ASSERT_TRUE(outcome_.complete) << outcome_.reason;
-  const json argmin = indices_with(+[](SectionsConfig&) {});
-  const json tiny = indices_with(+[](SectionsConfig& s) { s.vena_contracta_tolerance = 1e-9; });
-  for (const char* key : kVenaContractaQuantities)
-    EXPECT_NEAR(value(tiny, key), value(argmin, key), 1e-9 * std::abs(value(argmin, key))) << key;
   const json wide = indices_with(+[](SectionsConfig& s) { s.vena_contracta_tolerance = 0.05; });
   const SectionPlan plan = plan_sections(spec_.config);
   const double x = wide.at("sections").at("vena_contracta_x").get<double>();
-  EXPECT_LT(find_section(plan, x), 0) << x;
+  ASSERT_LT(find_section(plan, x), 0) << x;
   EXPECT_GE(x, plan.open_tip_x);
   EXPECT_LE(x, spec_.config.sections.aorta_x);
   EXPECT_DOUBLE_EQ(value(wide, "vc_x"), x);
-  const json& t = wide.at("quantities").at("tpg_catheter_mean");
-  const double shifted = std::max(std::abs(t.at("minus").get<double>() - value(argmin, "tpg_catheter_mean")),
-                                  std::abs(t.at("plus").get<double>() - value(argmin, "tpg_catheter_mean")));
-  EXPECT_LT(std::abs(value(wide, "tpg_catheter_mean") - value(argmin, "tpg_catheter_mean")), shifted);
+  std::size_t k = 0;
+  while (plan.x[plan.candidates[k + 1]] < x) ++k;
+  const double below = plan.x[plan.candidates[k]], above = plan.x[plan.candidates[k + 1]];
+  const double theta = (x - below) / (above - below);
+  ASSERT_GT(theta, 0.0);
+  ASSERT_LT(theta, 1.0);
+  const auto inverse_area_at = [&](double doppler_x) {
+    CaseConfig config = spec_.config;
+    config.sections.doppler_x = doppler_x;
+    return 1.0 / value(indices_with(config), "eoa_doppler");
+  };
+  const double blended = (1.0 - theta) * inverse_area_at(below) + theta * inverse_area_at(above);
+  EXPECT_NEAR(1.0 / value(wide, "eoa_doppler"), blended, 1e-12 * blended);
 }
 
 TEST_F(VenaContractaRules, TheEnvelopeTakesTheExtremumOverTheCandidatesAtEveryStep) {
@@ -123,8 +130,9 @@ TEST_F(VenaContractaRules, TheEnvelopeTakesTheExtremumOverTheCandidatesAtEverySt
   }
   EXPECT_GT(counted, 10);
   EXPECT_DOUBLE_EQ(value(envelope, "v_vc_peak"), fastest);
+  // The lowest pressure at every step: the catheter gradient is at least the section's (the true
+  // jet area has no such bound: the envelope skips the steps' non-positive areas).
   EXPECT_GE(value(envelope, "tpg_catheter_mean"), value(section, "tpg_catheter_mean"));
-  EXPECT_LE(value(envelope, "eoa_true_jet"), value(section, "eoa_true_jet"));
   // The envelope's Doppler sits at a candidate, where the peak velocity is highest at peak flow.
   EXPECT_GE(find_section(plan, envelope.at("sections").at("doppler_x").get<double>()), 0);
   // The flow and the truth do not depend on where the vena contracta is read.

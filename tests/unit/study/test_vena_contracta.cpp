@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "study/section_recorder.hpp"
@@ -35,14 +36,17 @@ SectionsConfig sections_with(double tolerance, double aorta_x = 3.55) {
   return s;
 }
 
-// Two minima of jet area 1 at x = 2.5 and 3.0 (depth: 1 + 0.1 |x - x_min| / 0.1 about each), the
-// one at 3.0 higher by `bias` (relative).
-std::vector<double> two_minima(const SectionPlan& plan, double bias) {
+// Two minima of jet area 1 at x = 2.5 and 3.0, the one at 3.0 higher by `bias` (relative), on a
+// plateau of height 1 + `bump` between them; steep (slope 1 per cm) outside.
+std::vector<double> two_minima(const SectionPlan& plan, double bias, double bump = 0.01) {
   std::vector<double> a(plan.x.size(), 5.0);  // the ventricle: wide, and no candidate
   for (int c : plan.candidates) {
     const double x = plan.x[c];
-    const double near_first = 1.0 + std::abs(x - 2.5), near_second = (1.0 + bias) * (1.0 + std::abs(x - 3.0));
-    a[c] = std::min(near_first, near_second);
+    if (x < 2.5 - 1e-9) a[c] = 1.0 + (2.5 - x);
+    else if (x > 3.0 + 1e-9) a[c] = (1.0 + bias) * (1.0 + (x - 3.0));
+    else if (x < 2.5 + 1e-9) a[c] = 1.0;
+    else if (x > 3.0 - 1e-9) a[c] = 1.0 + bias;
+    else a[c] = 1.0 + bump;
   }
   return a;
 }
@@ -64,9 +68,10 @@ TEST(VenaContracta, WithoutToleranceItIsTheArgminUpToTheAorta) {
   EXPECT_TRUE(std::isnan(vena_contracta_x(plan, a, sections_with(0.01))));
 }
 
-// A change of 2e-4 in the areas: the argmin jumps by the distance of the minima (0.5 cm); the
-// centroid with a 1 % tolerance moves by less than 2 % of it (at this bias, by about 0.5 cm x
-// 2e-4/(2 x 0.01) = 0.005 cm), and sits between the two minima.
+// Two minima on a plateau 1 % above them (the sinus case's flat minimum): a change of 2e-4 in the
+// areas makes the argmin jump by the distance of the minima (0.5 cm); the centroid with a 1 %
+// tolerance moves by less than 2 % of it (by 0.0014 cm: the minima's weights change by 1 %, the
+// plateau's four candidates between them weigh about e^-1 each), and sits between the minima.
 TEST(VenaContracta, TheToleranceMovesItContinuouslyBetweenNearEqualMinima) {
   const SectionPlan plan = plan_with_candidates();
   const std::vector<double> first_lower = two_minima(plan, 1e-4), second_lower = two_minima(plan, -1e-4);
@@ -78,9 +83,21 @@ TEST(VenaContracta, TheToleranceMovesItContinuouslyBetweenNearEqualMinima) {
   EXPECT_LT(b, 3.0);
   EXPECT_LT(std::abs(b - a), 0.02 * 0.5) << a << " " << b;
   EXPECT_GT(b, a);  // it moves towards the minimum that became the lower one
-  // Equal minima: the centroid lies midway (the profile is symmetric about 2.75 up to 3.55,
-  // where the cut at A leaves weights of exp(-55) and less).
+  // Equal minima: the centroid lies midway (the dip 2.5 ... 3.0 is symmetric about 2.75).
   EXPECT_NEAR(vena_contracta_x(plan, two_minima(plan, 0.0), sections_with(0.01)), 2.75, 1e-12);
+}
+
+// Two dips beyond a bump of 25 % (far above 5 tolerances) are two minima: the vena contracta is
+// in the argmin's dip (at it: the dip is one candidate wide), and it still jumps from one to the
+// other when they trade places; no centroid lands on the bump between them.
+TEST(VenaContracta, TwoDipsApartStayTwoMinima) {
+  const SectionPlan plan = plan_with_candidates();
+  EXPECT_DOUBLE_EQ(vena_contracta_x(plan, two_minima(plan, 1e-4, 0.25), sections_with(0.01)), 2.5);
+  EXPECT_DOUBLE_EQ(vena_contracta_x(plan, two_minima(plan, -1e-4, 0.25), sections_with(0.01)), 3.0);
+  // A candidate without forward flow inside the dip ends it there.
+  std::vector<double> a = two_minima(plan, 1e-4);
+  a[8] = 0.0;  // x = 2.7
+  EXPECT_LT(vena_contracta_x(plan, a, sections_with(0.01)), 2.7);
 }
 
 // A tolerance far below the gaps between the areas gives the argmin back (the weights of the other
@@ -136,13 +153,19 @@ TEST(VenaContractaWaves, BetweenCandidatesTheWaveformsAreInterpolated) {
 }
 
 // The envelope up to A = 3.55 (candidates 2.0 ... 3.5): the highest peak velocity (at 3.5), the
-// lowest mean pressure (at 3.5), the smallest positive jet area (at 3.5, not the negative ones
-// past A), at every step; no flow rate or energy flux of its own.
+// lowest mean pressure (at 3.5), the smallest positive jet area (at 3.5), at every step, never a
+// candidate past A (made faster, lower and narrower than any); no flow rate or energy flux of its
+// own; a NaN sample makes the step's extrema NaN.
 TEST(VenaContractaWaves, TheEnvelopeIsTheExtremumOverTheCandidatesUpToTheAorta) {
   const SectionPlan plan = plan_with_candidates();
   std::vector<SectionWaves> w = affine_waves(plan);
   w[3].peak_velocity.values[1] = 50.0;  // x = 2.2, the fastest at the second step only
   w[16].jet_area.values[0] = 0.0;       // x = 3.5: no forward flow at the first step
+  for (int past = 17; past <= 21; ++past) {  // x = 3.6 ... 4.0, past A
+    w[past].peak_velocity.values.assign(2, 1e3);
+    w[past].mean_pressure.values.assign(2, -1e3);
+    w[past].jet_area.values.assign(2, 1e-3);
+  }
   const SectionWaves e = envelope_of(plan, w, 3.55);
   EXPECT_DOUBLE_EQ(e.peak_velocity.values[0], 3 * 3.5);
   EXPECT_DOUBLE_EQ(e.peak_velocity.values[1], 50.0);
@@ -150,6 +173,11 @@ TEST(VenaContractaWaves, TheEnvelopeIsTheExtremumOverTheCandidatesUpToTheAorta) 
   EXPECT_DOUBLE_EQ(e.jet_area.values[0], 2 - 0.25 * 3.4);
   EXPECT_DOUBLE_EQ(e.jet_area.values[1], 2 - 0.5 * 3.5);
   EXPECT_TRUE(std::isnan(e.flow_rate.values[0]) && std::isnan(e.energy_flux.values[1]));
+  std::vector<SectionWaves> undefined = w;
+  undefined[5].mean_pressure.values[1] = std::numeric_limits<double>::quiet_NaN();
+  const SectionWaves n = envelope_of(plan, undefined, 3.55);
+  EXPECT_DOUBLE_EQ(n.peak_velocity.values[0], 3 * 3.5);
+  EXPECT_TRUE(std::isnan(n.peak_velocity.values[1]) && std::isnan(n.mean_pressure.values[1]));
   for (SectionWaves& s : w) s.jet_area.values.assign(2, -1.0);
   EXPECT_DOUBLE_EQ(envelope_of(plan, w, 3.55).jet_area.values[0], 0.0);
 }
