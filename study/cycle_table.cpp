@@ -1,5 +1,6 @@
 #include "study/cycle_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -36,12 +37,19 @@ std::string cycle_table_csv(const fs::path& folder) {
   out << "cycle,t_end [s]";
   for (const contract::QuantityInfo& q : contract::kQuantities) out << ',' << q.key;
   out << '\n';
+  // The sections are recorded from a cycle's start on (the first step when that is the first
+  // cycle's): the cycles before are left out; any other failure is the configuration's or the
+  // files', and is reported with its cycle.
+  const auto& recorded_t = contract::column(sections, &contract::SectionRecord::t);
+  if (recorded_t.empty()) throw std::runtime_error((folder / "sections.csv").string() + " holds no step");
+  const double first_recorded = *std::min_element(recorded_t.begin(), recorded_t.end());
   for (long k = 1; k <= cycles; ++k) {
+    if (first_recorded > (k - 1) * period + config.time.dt + 1e-9) continue;
     json indices;
     try {
       indices = compute_indices(config, plan, sections, series, k * period);
-    } catch (const std::runtime_error&) {  // not recorded (before the recorded cycles) or no ejection
-      continue;
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(folder.string() + ": cycle " + std::to_string(k) + ": " + e.what());
     }
     out << k << ',' << k * period;
     for (const contract::QuantityInfo& q : contract::kQuantities) {

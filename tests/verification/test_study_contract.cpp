@@ -342,6 +342,18 @@ TEST(StudyPeriodicity, AveragedCyclesGiveTheMeanOfTheirIndices) {
   const double el_true_2 = std::stod(rows[0].substr(rows[0].find(',', rows[0].find(',') + 1) + 1));
   EXPECT_DOUBLE_EQ(el_true_2, second.at("quantities").at("el_true").at("value").get<double>());
   EXPECT_THROW(cycle_table_csv(folder / "nothing"), std::runtime_error);
+  // A configuration asking for a section the run did not record is an error naming it, not an
+  // empty table.
+  json case_json = read_json_file(folder / "case.json");
+  case_json["config"]["sections"]["doppler_x"] = 3.4321;
+  write_json_atomically(folder / "case.json", case_json);
+  try {
+    cycle_table_csv(folder);
+    ADD_FAILURE() << "a doppler_x the run did not record gave a table";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cycle 2: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("x = 3.4321"), std::string::npos) << e.what();
+  }
   fs::remove_all(folder);
 }
 
