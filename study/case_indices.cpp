@@ -350,10 +350,10 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
   // velocity is highest at peak flow.
   double doppler_x = plan.doppler >= 0 ? plan.x[plan.doppler] : vc_x;
   if (envelope && plan.doppler < 0) {
-    int fastest = plan.candidates.front();
-    for (int c : plan.candidates)
-      if (plan.x[c] <= config.sections.aorta_x + 1e-12 && w[c].peak_velocity.values[peak] > w[fastest].peak_velocity.values[peak])
-        fastest = c;
+    const std::vector<int> up_to_aorta = candidates_up_to(plan, config.sections.aorta_x);
+    const int fastest = *std::max_element(up_to_aorta.begin(), up_to_aorta.end(), [&](int a, int b) {
+      return w[a].peak_velocity.values[peak] < w[b].peak_velocity.values[peak];
+    });
     doppler_x = plan.x[fastest];
   }
   const auto& q_t = valve_flow.t;

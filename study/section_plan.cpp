@@ -31,6 +31,13 @@ int nearest_candidate(const SectionPlan& plan, double x) {
   return best;
 }
 
+std::vector<int> candidates_up_to(const SectionPlan& plan, double x) {
+  std::vector<int> up_to;
+  for (int c : plan.candidates)
+    if (plan.x[c] <= x + 1e-12) up_to.push_back(c);
+  return up_to;
+}
+
 int find_section(const SectionPlan& plan, double x) {
   for (std::size_t i = 0; i < plan.x.size(); ++i)
     if (std::abs(plan.x[i] - x) <= 1e-12 * std::max(1.0, std::abs(x))) return static_cast<int>(i);

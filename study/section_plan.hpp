@@ -25,6 +25,9 @@ SectionPlan plan_sections(const CaseConfig& config);
 // The vena-contracta candidate nearest to x.
 int nearest_candidate(const SectionPlan& plan, double x);
 
+// The candidates at or before x (e.g. the aorta section), in the plan's order (increasing x).
+std::vector<int> candidates_up_to(const SectionPlan& plan, double x);
+
 // Index of the section at abscissa x (exact match within 1e-12); -1 when absent.
 int find_section(const SectionPlan& plan, double x);
 

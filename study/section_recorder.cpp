@@ -24,31 +24,26 @@ indices::SectionProfile full_profile(const engine::SectionSample& s) {
 constexpr double kDipTolerances = 5.0;
 
 double vena_contracta_x(const SectionPlan& plan, std::span<const double> jet_areas, const SectionsConfig& sections) {
-  std::vector<int> eligible;
-  for (int c : plan.candidates)
-    if (plan.x[c] <= sections.aorta_x + 1e-12 && jet_areas[c] > 0.0) eligible.push_back(c);
-  if (eligible.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const int least = *std::min_element(eligible.begin(), eligible.end(),
-                                      [&](int a, int b) { return jet_areas[a] < jet_areas[b]; });
+  const std::vector<int> c = candidates_up_to(plan, sections.aorta_x);
+  const auto has_jet = [&](std::size_t k) { return jet_areas[c[k]] > 0.0; };
+  std::size_t least = c.size();
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (has_jet(k) && (least == c.size() || jet_areas[c[k]] < jet_areas[c[least]])) least = k;
+  if (least == c.size()) return std::numeric_limits<double>::quiet_NaN();
   const double tolerance = sections.vena_contracta_tolerance;
-  if (!(tolerance > 0.0)) return plan.x[least];
-  // The dip about the argmin: the neighbouring candidates (with forward flow, up to A) whose area
-  // is within 5 tolerances of the least. Outside it the weights would be below exp(-5) anyway; a
-  // separate dip beyond a higher bump is another minimum, not this one's plateau.
-  const double a_min = jet_areas[least], ceiling = (1.0 + kDipTolerances * tolerance) * a_min;
-  const auto in_dip = [&](std::size_t k) { return jet_areas[eligible[k]] <= ceiling; };
-  std::size_t first = std::find(eligible.begin(), eligible.end(), least) - eligible.begin(), last = first;
-  const auto adjacent = [&](std::size_t k, std::size_t next) {  // no candidate skipped between them
-    return std::abs(std::find(plan.candidates.begin(), plan.candidates.end(), eligible[next]) -
-                    std::find(plan.candidates.begin(), plan.candidates.end(), eligible[k])) == 1;
-  };
-  while (first > 0 && adjacent(first, first - 1) && in_dip(first - 1)) --first;
-  while (last + 1 < eligible.size() && adjacent(last, last + 1) && in_dip(last + 1)) ++last;
+  if (!(tolerance > 0.0)) return plan.x[c[least]];
+  // The dip about the argmin: the neighbouring candidates (with forward flow, none skipped) whose
+  // area is within 5 tolerances of the least. Outside it the weights would be below exp(-5)
+  // anyway; a separate dip beyond a higher bump is another minimum, not this one's plateau.
+  const double a_min = jet_areas[c[least]], ceiling = (1.0 + kDipTolerances * tolerance) * a_min;
+  const auto in_dip = [&](std::size_t k) { return has_jet(k) && jet_areas[c[k]] <= ceiling; };
+  std::size_t first = least, last = least;
+  while (first > 0 && in_dip(first - 1)) --first;
+  while (last + 1 < c.size() && in_dip(last + 1)) ++last;
   double weighted = 0.0, total = 0.0;
   for (std::size_t k = first; k <= last; ++k) {
-    const int c = eligible[k];
-    const double w = std::exp(-(jet_areas[c] - a_min) / (tolerance * a_min));
-    weighted += w * plan.x[c];
+    const double w = std::exp(-(jet_areas[c[k]] - a_min) / (tolerance * a_min));
+    weighted += w * plan.x[c[k]];
     total += w;
   }
   return weighted / total;

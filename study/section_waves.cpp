@@ -54,9 +54,9 @@ std::vector<SectionWaves> split_sections(const SectionPlan& plan, const contract
 SectionWaves waves_at(const SectionPlan& plan, const std::vector<SectionWaves>& w, double x) {
   const std::vector<int>& c = plan.candidates;
   if (c.empty()) throw std::logic_error("waves_at: the plan has no vena-contracta candidate");
+  if (c.size() == 1) return w[c[0]];
   std::size_t k = 0;
   while (k + 2 < c.size() && plan.x[c[k + 1]] <= x) ++k;
-  if (c.size() == 1) return w[c[0]];
   const double theta = std::clamp((x - plan.x[c[k]]) / (plan.x[c[k + 1]] - plan.x[c[k]]), 0.0, 1.0);
   if (theta < 1e-6) return w[c[k]];
   if (theta > 1.0 - 1e-6) return w[c[k + 1]];
@@ -76,11 +76,11 @@ SectionWaves waves_at(const SectionPlan& plan, const std::vector<SectionWaves>& 
 SectionWaves envelope_of(const SectionPlan& plan, const std::vector<SectionWaves>& w, double aorta_x) {
   SectionWaves e = w[plan.candidates.front()];
   for (Waveform* wave : {&e.flow_rate, &e.energy_flux}) std::fill(wave->values.begin(), wave->values.end(), nan);
+  const std::vector<int> up_to_aorta = candidates_up_to(plan, aorta_x);
   for (std::size_t k = 0; k < e.peak_velocity.t.size(); ++k) {
     double u = -std::numeric_limits<double>::infinity(), p = std::numeric_limits<double>::infinity(), a = p;
     bool undefined = false;  // a NaN sample makes the step's extremum NaN, as a section's would be
-    for (int c : plan.candidates) {
-      if (plan.x[c] > aorta_x + 1e-12) continue;
+    for (int c : up_to_aorta) {
       const double uc = w[c].peak_velocity.values[k], pc = w[c].mean_pressure.values[k], ac = w[c].jet_area.values[k];
       undefined = undefined || std::isnan(uc) || std::isnan(pc) || std::isnan(ac);
       u = std::max(u, uc);
