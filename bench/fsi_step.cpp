@@ -4,10 +4,12 @@
 // geometry-explicit FSI step (bordered: also by its two solves, FsiParams::joint_velocity_solve off), with the mean and max coupling iterations; then the same for
 // constant relaxation. Each FSI variant with the bordered solve and the monolithic one (the
 // default: the augmented LU, refactorised in every step in which the leaflet moved).
-// Usage: fsi_step [n=32] [interval=10] [all|bordered|monolithic|both] [cycle|opening|short] [r=1]
+// Usage: fsi_step [n=32] [interval=10] [all|bordered|monolithic|both|adaptive] [cycle|opening|short] [r=1]
 //                 [euler|bdf2] [need=0]
 // (refactorisation interval of the linear solver; "all" adds constant relaxation,
-// bordered/monolithic run only that solve; "cycle" times steps 1..800, the whole first cycle with
+// bordered/monolithic run only that solve (both and all add the adaptive one: bordered while the
+// leaflet moves, monolithic while it rests; "adaptive" runs the three geometry-explicit rows and the
+// adaptive implicit one); "cycle" times steps 1..800, the whole first cycle with
 // its rest phases on the stops; "short" times steps 21..60 of the opening, for the fine meshes;
 // r > 1: the Gmsh channel with cells h / r in the leaflet's sweep; the time scheme of fluid and
 // leaflet: euler = the engine's default (Euler, the transient SUPG τ), bdf2 = a protocol's (BDF2,
@@ -146,6 +148,13 @@ int main(int argc, char** argv) {
   const auto aitken = CouplingParams::Acceleration::aitken;
   const std::string only = argc > 3 ? argv[3] : "";
   const bool all = only == "all";
+  if (only == "adaptive") {  // the three solves head to head, geometry-explicit
+    row("bordered, geometry-explicit", run(mesh, interval, 2, aitken, 0));
+    row("monolithic, geometry-explicit", run(mesh, interval, 2, aitken, 0, AugmentedSolve::monolithic));
+    row("adaptive, geometry-explicit", run(mesh, interval, 2, aitken, 0, AugmentedSolve::adaptive));
+    row("adaptive, implicit, Aitken", run(mesh, interval, 1, aitken, 0, AugmentedSolve::adaptive));
+    return 0;
+  }
   if (only != "monolithic") {
     row("bordered, geometry-explicit", run(mesh, interval, 2, aitken, 0));
     row("bordered, geometry-explicit, two solves", run(mesh, interval, 3, aitken, 0));
@@ -154,6 +163,10 @@ int main(int argc, char** argv) {
   if (only != "bordered") {
     row("monolithic, geometry-explicit", run(mesh, interval, 2, aitken, 0, AugmentedSolve::monolithic));
     row("monolithic, implicit, Aitken", run(mesh, interval, 1, aitken, 0, AugmentedSolve::monolithic));
+  }
+  if (only != "bordered" && only != "monolithic") {
+    row("adaptive, geometry-explicit", run(mesh, interval, 2, aitken, 0, AugmentedSolve::adaptive));
+    row("adaptive, implicit, Aitken", run(mesh, interval, 1, aitken, 0, AugmentedSolve::adaptive));
   }
   if (all) row("bordered, implicit, constant 1.0", run(mesh, interval, 1, CouplingParams::Acceleration::constant, 1.0));
   return 0;

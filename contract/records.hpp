@@ -32,6 +32,7 @@ struct SolverWork {
   long krylov_iterations = 0;  // their iterations
   long krylov_fallbacks = 0;   // GMRES failed on the stale factors: refactorised and solved again
   long column_solves = 0;      // bordered solve: sparse triangular solves for its Schur complement
+  long monolithic_prepares = 0;  // adaptive solve: augmented systems solved monolithic (the surface at rest)
 };
 
 // Field by field: totals over steps, and a step as the difference of two totals.
@@ -57,6 +58,7 @@ inline SolverWork& operator+=(SolverWork& a, const SolverWork& b) {
   a.krylov_iterations += b.krylov_iterations;
   a.krylov_fallbacks += b.krylov_fallbacks;
   a.column_solves += b.column_solves;
+  a.monolithic_prepares += b.monolithic_prepares;
   return a;
 }
 inline SolverWork operator-(SolverWork a, const SolverWork& b) {
@@ -65,6 +67,7 @@ inline SolverWork operator-(SolverWork a, const SolverWork& b) {
   a.krylov_iterations -= b.krylov_iterations;
   a.krylov_fallbacks -= b.krylov_fallbacks;
   a.column_solves -= b.column_solves;
+  a.monolithic_prepares -= b.monolithic_prepares;
   return a;
 }
 

@@ -541,7 +541,8 @@ std::string case_page(const StudyData& study, const CaseData& c, const CaseFigur
   }
 
   b += "<h2 id=\"snapshots\">Field snapshots</h2>\n";
-  if (f.snapshots.empty()) b += "<p class=\"muted\">fields.pvd lists no snapshot.</p>\n";
+  if (!c.snapshot_note.empty()) b += "<div class=\"warn\">" + esc(c.snapshot_note) + "</div>\n";
+  if (f.snapshots.empty() && c.snapshot_note.empty()) b += "<p class=\"muted\">fields.pvd lists no snapshot.</p>\n";
   for (const auto& s : f.snapshots) {
     b += "<h3>t = " + html_number(s.time) + " s</h3>\n";
     b += figure(s.pressure) + figure(s.vorticity);

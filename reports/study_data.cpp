@@ -165,10 +165,24 @@ StudyData load_study(const fs::path& dir) {
       c.axis = contract::read_csv(c.dir / "axis.csv");
       if (fs::exists(c.dir / "sections.csv")) c.sections = contract::read_csv(c.dir / "sections.csv");
       if (fs::exists(c.dir / "profiles.csv")) c.profiles = contract::read_csv(c.dir / "profiles.csv");
-      c.snapshots = read_pvd(c.dir / "fields.pvd");
-      for (const auto& p : c.snapshots)
-        if (!fs::exists(p.file))
-          throw ReportError((c.dir / "fields.pvd").string() + ": lists " + p.file.string() + ", which is missing");
+      // The snapshots illustrate; a case folder without them (assembled from other runs, files
+      // removed) still has its numbers: the page says what is missing instead of failing the report.
+      if (!fs::exists(c.dir / "fields.pvd")) {
+        c.snapshot_note = "This case folder has no fields.pvd: its field snapshots are not shown.";
+      } else {
+        std::vector<std::string> missing;
+        for (auto& p : read_pvd(c.dir / "fields.pvd")) {
+          if (fs::exists(p.file))
+            c.snapshots.push_back(std::move(p));
+          else
+            missing.push_back(p.file.filename().string());
+        }
+        if (!missing.empty()) {
+          c.snapshot_note = "fields.pvd lists " + std::to_string(missing.size()) + " file" +
+                            (missing.size() == 1 ? "" : "s") + " that the case folder does not hold (" + missing.front() +
+                            (missing.size() > 1 ? ", ..." : "") + "): not shown.";
+        }
+      }
     }
     s.cases.push_back(std::move(c));
   }

@@ -44,7 +44,8 @@ struct CaseData {
   Json indices;
   Json status_json, case_json;
   std::optional<CsvTable> series, axis, sections, profiles;
-  std::vector<PvdEntry> snapshots;  // fields.pvd
+  std::vector<PvdEntry> snapshots;  // fields.pvd, the entries whose file exists
+  std::string snapshot_note;        // why some or all snapshots are not shown (no fields.pvd, files missing)
   // A quantity value (NaN when missing or null), from summary.json (indices.json fallback).
   double value(const std::string& key) const;
   // Its error bar (summary.json cases[].uncertainty, from a companion run); NaN when none.

@@ -84,7 +84,7 @@ struct ValveConfig {
 
 enum class CouplingSchemeKind { implicit, geometry_explicit };
 enum class AccelerationKind { aitken, constant };
-enum class AugmentedSolveKind { bordered, monolithic };
+enum class AugmentedSolveKind { bordered, monolithic, adaptive };
 
 struct CouplingConfig {
   CouplingSchemeKind scheme{};

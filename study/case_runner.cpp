@@ -58,7 +58,7 @@ json status_json(const CaseJob& job, CaseStatus status, const std::string& reaso
     const contract::SolverWork& w = totals->work;
     j["solver"] = {{"factorisations", w.factorisations},       {"krylov_solves", w.krylov_solves},
                    {"krylov_iterations", w.krylov_iterations}, {"krylov_fallbacks", w.krylov_fallbacks},
-                   {"column_solves", w.column_solves}};
+                   {"column_solves", w.column_solves}, {"monolithic_prepares", w.monolithic_prepares}};
   }
   return j;
 }

@@ -558,7 +558,18 @@ Protocol parse_protocol(const json& protocol, const std::string& default_name) {
           fail(other.name_path, other.name, "collides with the companion run \"" + e.name + "\" of case \"" + d.name + "\"");
       CaseSpec k;
       k.name = e.name;
-      k.config = detail::resolve_config(e.merged, e.origins, e.defaults_path, e.own_path, e.name);
+      try {
+        k.config = detail::resolve_config(e.merged, e.origins, e.defaults_path, e.own_path, e.name);
+      } catch (const ProtocolError& error) {
+        // At the cause's path only mesh.h can fail (the companion's own mesh_ratio 1 and levels 2
+        // are valid): name the key, its value and the mesh it asked for.
+        if (error.path() != origin) throw;
+        const double coarse_h = e.merged["mesh"]["h"].get<double>();
+        throw ProtocolError(origin, level == 1 ? json(ratio) : json(levels),
+                            "makes the companion run \"" + e.name + "\" use mesh.h = " + detail::format_number(coarse_h) + " (" +
+                                detail::format_number(fine_h) + " x mesh_ratio " + detail::format_number(ratio) + (level == 1 ? "" : "^2") +
+                                "), where mesh.h " + error.reason());
+      }
       k.resolved = to_json(k.config);
       k.companion_of = d.name;
       k.companion_level = level;

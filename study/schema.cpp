@@ -235,10 +235,13 @@ std::vector<Parameter> build_schema() {
              {{"aitken", AccelerationKind::aitken}, {"constant", AccelerationKind::constant}},
              {"coupling.acceleration", "aitken", "", "", "Aitken's dynamic relaxation or a constant one"}),
       choice(&C::coupling, &CouplingConfig::augmented_solve,
-             {{"monolithic", AugmentedSolveKind::monolithic}, {"bordered", AugmentedSolveKind::bordered}},
-             {"coupling.augmented_solve", "bordered", "", "",
-              "the (u, p, e, λ) system: its LU when the leaflet moved (monolithic), or the fluid's LU bordered by the Schur complement of e, λ "
-              "(bordered, the default: faster up to h = 1/64, docs/performance.md); same solution to the GMRES tolerance"}),
+             {{"monolithic", AugmentedSolveKind::monolithic},
+              {"bordered", AugmentedSolveKind::bordered},
+              {"adaptive", AugmentedSolveKind::adaptive}},
+             {"coupling.augmented_solve", "adaptive", "", "",
+              "the (u, p, e, λ) system: its LU when the leaflet moved (monolithic), the fluid's LU bordered by the Schur complement of e, λ "
+              "(bordered), or bordered while the leaflet moves and monolithic while it rests (adaptive, the default: 16 % less wall time "
+              "than bordered on the default study, docs/performance.md); same solution to the GMRES tolerance"}),
       number(&C::coupling, &CouplingConfig::relaxation,
              {"coupling.relaxation", 0.5, "[0.05, 1]", "1", "initial (Aitken) or fixed (constant) relaxation"}),
       number(&C::coupling, &CouplingConfig::tolerance, {"coupling.tolerance", 1e-6, "(0, 1)", "1", "relative fixed-point tolerance on ω"}),

@@ -98,8 +98,9 @@ engine::FsiParams coupling_of(const CaseConfig& c) {
   p.coupling.max_iterations = k.max_iterations;
   p.coupling.acceleration = k.acceleration == AccelerationKind::aitken ? engine::CouplingParams::Acceleration::aitken
                                                                        : engine::CouplingParams::Acceleration::constant;
-  p.augmented_solve = k.augmented_solve == AugmentedSolveKind::bordered ? engine::AugmentedSolve::bordered
-                                                                        : engine::AugmentedSolve::monolithic;
+  p.augmented_solve = k.augmented_solve == AugmentedSolveKind::bordered     ? engine::AugmentedSolve::bordered
+                      : k.augmented_solve == AugmentedSolveKind::monolithic ? engine::AugmentedSolve::monolithic
+                                                                             : engine::AugmentedSolve::adaptive;
   p.coupling.constant_relaxation = k.relaxation;
   p.spacing_factor = c.surface.spacing_factor;
   p.coupling.aitken.initial_relaxation = k.relaxation;

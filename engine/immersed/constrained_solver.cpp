@@ -105,12 +105,26 @@ void ConstrainedSolver::prepare(const FluidSolver& fluid, const SurfaceInterpola
     ~AddTime() { total += seconds_since(start); }
   } add_time{counts_.factorisation_seconds, start};
   factorisation_is_current_ = false;
-  if (method_ == AugmentedSolve::bordered) {
+  active_ = method_;
+  if (method_ == AugmentedSolve::adaptive) {
+    const bool moving = k.points != last_points_;
+    last_points_ = k.points;
+    active_ = moving ? AugmentedSolve::bordered : AugmentedSolve::monolithic;
+    if (!moving) {
+      ++counts_.monolithic_prepares;
+      border_is_current_ = false;  // its fluid LU misses this step's refactorisation, if any
+      if (refactorise == Refactorise::if_needed) refactorise = Refactorise::if_moved;
+    } else if (!border_is_current_) {
+      refactorise = Refactorise::always;  // the border's fluid LU is as old as the last moving phase
+    }
+  }
+  if (active_ == AugmentedSolve::bordered) {
     if (refactorise == Refactorise::always || !border_.has_fluid_factorisation()) {
       border_.factorise_fluid(fluid.matrix());
       ++counts_.factorisations;
     }
     border_.set_border(augmented_);
+    border_is_current_ = true;
     return;
   }
   static const std::vector<int> no_vertices;
@@ -145,7 +159,7 @@ Eigen::VectorXd ConstrainedSolver::solve_augmented(const Eigen::VectorXd& rhs, i
   const auto start = Clock::now();
   Eigen::VectorXd& last = last_solutions_.at(static_cast<std::size_t>(sequence));
   Eigen::VectorXd x = params_.warm_start && last.size() == rhs.size() ? last : Eigen::VectorXd();
-  if (method_ == AugmentedSolve::bordered)
+  if (active_ == AugmentedSolve::bordered)
     solve_bordered(rhs, x);
   else
     solve_monolithic(rhs, x);
@@ -155,7 +169,7 @@ Eigen::VectorXd ConstrainedSolver::solve_augmented(const Eigen::VectorXd& rhs, i
 }
 
 void ConstrainedSolver::precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
-  if (method_ == AugmentedSolve::bordered)
+  if (active_ == AugmentedSolve::bordered)
     border_.apply(r, z);
   else
     lu_.solve(r, z);
@@ -164,7 +178,7 @@ void ConstrainedSolver::precondition(const Eigen::VectorXd& r, Eigen::VectorXd& 
 void ConstrainedSolver::refactorise_after_failure() {
   ++counts_.krylov_fallbacks;
   ++counts_.factorisations;
-  if (method_ == AugmentedSolve::bordered) {
+  if (active_ == AugmentedSolve::bordered) {
     border_.factorise_fluid(*fluid_matrix_);
     border_.set_border(augmented_);
     return;
@@ -297,6 +311,8 @@ void ConstrainedSolver::request_refactorisation() {
   factorised_enriched_vertices_.clear();
   factorised_points_.clear();
   factorisation_is_current_ = false;
+  last_points_.clear();
+  border_is_current_ = false;
   for (auto& last : last_solutions_) last.resize(0);  // a restarted run has none either
 }
 

@@ -10,13 +10,19 @@
 // points; K~^T: K^T without the Dirichlet rows (their equations are replaced). The fluid receives
 // the force -λ_i at x_i, so λ_i is the load of the fluid on the surface (F = Λ, SPEC §2).
 //
-// Linear algebra (docs/numerics.md), two ways:
-// - bordered (default): GMRES on the augmented matrix, preconditioned by the fluid block's own
+// Linear algebra (docs/numerics.md), three ways:
+// - bordered: GMRES on the augmented matrix, preconditioned by the fluid block's own
 //   factorisation (refactorised when asked) bordered with the Schur complement of (e, λ)
 //   (bordered_preconditioner.hpp). The surface's motion never refactorises the fluid block.
 // - monolithic: the augmented matrix is factorised by UMFPACK when asked (refactorise = true),
 //   when no factorisation exists, when the enriched unknowns changed, or when GMRES fails;
 //   otherwise GMRES preconditioned with the last factorisation solves it.
+// - adaptive: per prepare(), bordered when the surface points differ from the last prepare's
+//   (the surface moves: the monolithic LU would refactorise for it) and monolithic while they are
+//   the same (the surface rests: one augmented LU serves every step until the fluid's schedule
+//   refactorises, where the bordered solve rebuilds its Schur complement's cache at each fluid
+//   refactorisation). A switch to the bordered solve refactorises the fluid block (its LU is as
+//   old as the last moving phase). request_refactorisation() forgets the last points.
 #include <Eigen/Core>
 #include <array>
 #include <functional>
@@ -39,7 +45,7 @@ struct ConstrainedSolution {
   EnergyCorrection energy_correction; // what e adds to the fluid's budget (pass to accept)
 };
 
-enum class AugmentedSolve { bordered, monolithic };
+enum class AugmentedSolve { bordered, monolithic, adaptive };
 
 // When prepare() factorises: if_needed — only without a usable factorisation (none yet, another
 // size, other enriched unknowns); if_moved — also when the surface points differ from those of
@@ -55,6 +61,7 @@ struct ConstrainedSolverCounts {
   long direct_solves = 0;       // monolithic: solves by the current LU (with iterative refinement)
   long krylov_iterations = 0;
   long krylov_fallbacks = 0;
+  long monolithic_prepares = 0;      // adaptive: the prepares that chose the monolithic solve (the rest bordered)
   double factorisation_seconds = 0;  // factorisations (bordered: with the Schur complements)
   double solve_seconds = 0;          // direct, refined and Krylov solves
 };
@@ -117,6 +124,9 @@ class ConstrainedSolver {
   std::array<Eigen::VectorXd, 3> last_solutions_;  // per sequence: the warm starts
   LinearSolverParams params_;
   AugmentedSolve method_;
+  AugmentedSolve active_ = AugmentedSolve::monolithic;  // bordered or monolithic: the last prepare's
+  std::vector<Point> last_points_;  // adaptive: the surface points of the last prepare (none after a refresh)
+  bool border_is_current_ = false;  // adaptive: the bordered solve's fluid LU has followed the schedule
   BorderedPreconditioner border_;
   const SparseMatrix* fluid_matrix_ = nullptr;  // of the last prepare (bordered fallback)
   SparseMatrix augmented_;

@@ -122,7 +122,8 @@ contract::SolverWork CaseModel::work_totals() const {
           .krylov_solves = c.krylov_solves,
           .krylov_iterations = c.krylov_iterations,
           .krylov_fallbacks = c.krylov_fallbacks,
-          .column_solves = c.column_solves};
+          .column_solves = c.column_solves,
+          .monolithic_prepares = c.monolithic_prepares};
   }
   return w;
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "engine/fluid/pressure_pulse.hpp"
@@ -23,15 +24,25 @@ ChannelMeshParams coarse_channel() {
   return p;
 }
 
-// Whole FSI steps: the bordered and the monolithic solves give the same motion (GMRES tolerance
-// 1e-12 on each solve; the coupling tolerance is far coarser, so 1e-7 degree is room enough while
-// a wrong border would move the leaflet by degrees). The monolithic path factorises only in the
-// steps where the leaflet moved and on the fluid's schedule: once it has rested a whole step on
-// the 45° stop (the step that reached the stop factorised at the first coupling iterate, before
-// the clamp), it reuses the factorisation.
+// Whole FSI steps: the bordered, the monolithic and the adaptive solves give the same motion
+// (GMRES tolerance 1e-12 on each solve; the coupling tolerance is far coarser, so 1e-7 degree is
+// room enough while a wrong border would move the leaflet by degrees). The monolithic path
+// factorises only in the steps where the leaflet moved and on the fluid's schedule: once it has
+// rested a whole step on the 45° stop (the step that reached the stop factorised at the first
+// coupling iterate, before the clamp), it reuses the factorisation. The adaptive one solves
+// monolithic at rest (and reuses its factorisation there too) and bordered while the leaflet
+// moves, so it never factorises for motion: its factorisations are the fluid's schedule plus one
+// per switch between the two.
 TEST(AugmentedSolves, FsiStepsAgreeAndRestingStepsReuseTheFactorisation) {
   const Mesh mesh = make_half_channel(coarse_channel());
-  auto run = [&](AugmentedSolve solve, std::vector<double>& theta, long& factorisations_at_rest, int& rest_steps) {
+  struct Run {
+    std::vector<double> theta;
+    long factorisations_at_rest = 0, factorisations = 0, monolithic_prepares = 0;
+    long factorisations_at_rest_on_monolithic = 0;  // in resting steps after a monolithic step
+    int rest_steps = 0, switches = 0, scheduled = 0;
+  };
+  auto run = [&](AugmentedSolve solve) {
+    Run r;
     ChannelBoundaryOptions bc;
     bc.inlet_pressure = PaperPulse{};
     FluidSolver fluid(mesh, FluidParams{}, channel_boundaries(bc));
@@ -42,30 +53,55 @@ TEST(AugmentedSolves, FsiStepsAgreeAndRestingStepsReuseTheFactorisation) {
     fp.augmented_solve = solve;
     FsiSolver fsi(fluid, leaflet, fp);
     bool rested = false;  // the previous step began and ended at rest
+    bool was_monolithic = false;
     for (int n = 1; n <= 300; ++n) {
       const bool at_rest = n > 1 && leaflet.state().velocities[0] == 0.0;
-      const long before = fsi.linear_solver_counts().factorisations;
+      const ConstrainedSolverCounts before = fsi.linear_solver_counts();
       fsi.step(n * 1e-3, 1e-3);
+      const ConstrainedSolverCounts& after = fsi.linear_solver_counts();
       const bool rests = at_rest && leaflet.state().velocities[0] == 0.0;
       if (rests && rested && !fluid.refactorises_at(n)) {
-        ++rest_steps;
-        factorisations_at_rest += fsi.linear_solver_counts().factorisations - before;
+        ++r.rest_steps;
+        r.factorisations_at_rest += after.factorisations - before.factorisations;
+        if (was_monolithic) r.factorisations_at_rest_on_monolithic += after.factorisations - before.factorisations;
       }
+      const bool monolithic_now = after.monolithic_prepares > before.monolithic_prepares;
+      r.switches += n > 1 && monolithic_now != was_monolithic;
+      r.scheduled += fluid.refactorises_at(n);
+      was_monolithic = monolithic_now;
       rested = rests;
-      theta.push_back(leaflet.state().positions[0] * 180.0 / std::numbers::pi);
+      r.theta.push_back(leaflet.state().positions[0] * 180.0 / std::numbers::pi);
     }
+    r.factorisations = fsi.linear_solver_counts().factorisations;
+    r.monolithic_prepares = fsi.linear_solver_counts().monolithic_prepares;
+    return r;
   };
-  std::vector<double> bordered, monolithic;
-  long rest_factorisations = 0, ignored = 0;
-  int rest_steps = 0, ignored_steps = 0;
-  run(AugmentedSolve::monolithic, monolithic, rest_factorisations, rest_steps);
-  run(AugmentedSolve::bordered, bordered, ignored, ignored_steps);
-  double worst = 0;
-  for (std::size_t i = 0; i < bordered.size(); ++i) worst = std::max(worst, std::abs(bordered[i] - monolithic[i]));
+  const Run monolithic = run(AugmentedSolve::monolithic);
+  const Run bordered = run(AugmentedSolve::bordered);
+  const Run adaptive = run(AugmentedSolve::adaptive);
+  double worst = 0, worst_adaptive = 0;
+  for (std::size_t i = 0; i < bordered.theta.size(); ++i) {
+    worst = std::max(worst, std::abs(bordered.theta[i] - monolithic.theta[i]));
+    worst_adaptive = std::max(worst_adaptive, std::abs(adaptive.theta[i] - monolithic.theta[i]));
+  }
+  std::printf("factorisations in 300 steps: monolithic %ld, bordered %ld, adaptive %ld (%ld monolithic prepares, "
+              "%d switches, %d scheduled)\n",
+              monolithic.factorisations, bordered.factorisations, adaptive.factorisations,
+              adaptive.monolithic_prepares, adaptive.switches, adaptive.scheduled);
   EXPECT_LT(worst, 1e-7);
-  EXPECT_NEAR(monolithic.back(), 45.0, 1e-9);  // the run reaches the stop and rests there
-  EXPECT_GT(rest_steps, 50);
-  EXPECT_EQ(rest_factorisations, 0);
+  EXPECT_LT(worst_adaptive, 1e-7);
+  EXPECT_NEAR(monolithic.theta.back(), 45.0, 1e-9);  // the run reaches the stop and rests there
+  EXPECT_GT(monolithic.rest_steps, 50);
+  EXPECT_EQ(monolithic.factorisations_at_rest, 0);
+  EXPECT_EQ(adaptive.rest_steps, monolithic.rest_steps);
+  // At rest it factorises only when it switches to the monolithic solve (the first resting step).
+  EXPECT_LE(adaptive.factorisations_at_rest, adaptive.switches);
+  EXPECT_EQ(adaptive.factorisations_at_rest_on_monolithic, 0);
+  EXPECT_GE(adaptive.monolithic_prepares, adaptive.rest_steps);  // every resting step solved monolithic
+  EXPECT_GT(adaptive.switches, 0);
+  EXPECT_LE(adaptive.factorisations, adaptive.scheduled + adaptive.switches);  // none for motion
+  EXPECT_EQ(bordered.monolithic_prepares, 0);
+  EXPECT_EQ(monolithic.monolithic_prepares, 0);  // the count is the adaptive choice's
 }
 
 // Refactorisation by need (LinearSolverParams::refactorise_above_iterations, bordered solve): a

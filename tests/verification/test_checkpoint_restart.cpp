@@ -255,11 +255,11 @@ TEST(CheckpointRestart, ValveWithTheFluidsFactorisationScheduleRestartsBitIdenti
   EXPECT_EQ(full.accumulated, resumed.accumulated);
 }
 
-// A 120-step valve case with `configure` applied, killed after kill_step and resumed: every file
-// and every accumulated value of the uninterrupted run, bit for bit.
-void expect_exact_restart(const char* name, const std::function<void(CaseInput&)>& configure) {
+// A valve case of `steps` steps with `configure` applied, killed after `kill` and resumed: every
+// file and every accumulated value of the uninterrupted run, bit for bit. Returns the uninterrupted run.
+RunResult expect_exact_restart(const char* name, const std::function<void(CaseInput&)>& configure, long steps = 120,
+                               long kill = kill_step) {
   Folder reference(std::string(name) + "_reference"), restarted(std::string(name) + "_restarted");
-  const long steps = 120;
   const auto input_in = [&](const fs::path& folder) {
     CaseInput in = valve_input(folder, steps, true);
     configure(in);
@@ -267,23 +267,40 @@ void expect_exact_restart(const char* name, const std::function<void(CaseInput&)
   };
   const RunResult full = run_case(input_in(reference.path()), false, 0);
   const CaseInput input = input_in(restarted.path());
-  run_case(input, false, kill_step);
+  run_case(input, false, kill);
   const RunResult resumed = run_case(input, true, 0);
-  std::printf("%s: N = %ld, restart after %ld; theta in [%.3f, %.3f] deg; %.1f s, %.1f s resumed\n", name, steps,
-              restart_step, full.theta_min, full.theta_max, full.seconds, resumed.seconds);
+  std::printf("%s: N = %ld, killed after %ld; theta in [%.3f, %.3f] deg, %ld steps on the stop; %.1f s, %.1f s resumed\n",
+              name, steps, kill, full.theta_min, full.theta_max, full.steps_at_block, full.seconds, resumed.seconds);
   expect_same_files(reference.path(), restarted.path());
   EXPECT_EQ(full.accumulated, resumed.accumulated);
   EXPECT_LT(full.theta_min, 80.0);  // the window holds the leaflet's motion, not only its rest
+  return full;
 }
 
-// A protocol's defaults (coupling.scheme = geometry_explicit, coupling.augmented_solve =
-// bordered): the bordered solve keeps its own fluid factorisation and a cache of triangular
+// The protocols' coupling.scheme (geometry_explicit) with coupling.augmented_solve bordered (their
+// default until 2026-12-24; adaptive since, below): the bordered solve keeps its own fluid factorisation and a cache of triangular
 // solves, both dropped at a checkpoint like the monolithic factors, so the restart is exact too.
 TEST(CheckpointRestart, ValveWithTheBorderedSolveAndTheExplicitSchemeRestartsBitIdentically) {
   expect_exact_restart("valve_bordered", [](CaseInput& in) {
     in.coupling.augmented_solve = AugmentedSolve::bordered;
     in.coupling.scheme = CouplingScheme::geometry_explicit;
   });
+}
+
+// The protocols' default solve, adaptive (bordered while the leaflet moves, monolithic while it
+// rests): it decides by the last placement's points, which the checkpoint's refresh forgets in the
+// run going on and in the restarted one alike. Killed on the 45° stop (the checkpoint at step 222
+// at rest, the opening before it bordered), so both solves and a switch run on each side of the
+// restart.
+TEST(CheckpointRestart, ValveWithTheAdaptiveSolveRestartsBitIdenticallyOnTheStop) {
+  const RunResult full = expect_exact_restart(
+      "valve_adaptive",
+      [](CaseInput& in) {
+        in.coupling.augmented_solve = AugmentedSolve::adaptive;
+        in.coupling.scheme = CouplingScheme::geometry_explicit;
+      },
+      240, second_kill_step);
+  EXPECT_GT(full.steps_at_block, 240 - second_restart_step);  // at rest from before the checkpoint on
 }
 
 // A protocol's time defaults: BDF2 for fluid and leaflet (time.integrator bdf2), the steady SUPG

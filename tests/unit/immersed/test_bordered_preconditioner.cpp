@@ -95,4 +95,40 @@ TEST(AugmentedSolves, BorderedFollowsAMovedSurfaceWithoutRefactorising) {
   EXPECT_EQ(bordered.counts().factorisations, 1);
 }
 
+// The adaptive solve: bordered when the surface points differ from the last prepare's, monolithic
+// while they are the same. Placements 45, 45, 45, 60, 60, 45 degrees (no refactorisation asked):
+// the first placement after the start is a move (bordered, the fluid block factorised); a rest
+// factorises the augmented matrix once and then reuses it; a move after a rest refactorises the
+// fluid block (its LU is as old as the last move); a rest at other points factorises again. Every
+// solution agrees with the monolithic LU's (1e-8, as above).
+TEST(AugmentedSolves, AdaptiveSolvesMonolithicAtRestAndBorderedWhileTheSurfaceMoves) {
+  ValveSystem s;
+  ConstrainedSolver adaptive(s.fluid.params().linear_solver, AugmentedSolve::adaptive);
+  ConstrainedSolver monolithic(s.fluid.params().linear_solver, AugmentedSolve::monolithic);
+  struct Expected {
+    double theta;
+    long factorisations, monolithic_prepares;
+  };
+  const Expected placements[] = {{45.0, 1, 0}, {45.0, 2, 1}, {45.0, 2, 2}, {60.0, 3, 2}, {60.0, 4, 3}, {45.0, 5, 3}};
+  for (const auto& [theta, factorisations, monolithic_prepares] : placements) {
+    const SurfaceInterpolation k = s.at(theta);
+    const PressureEnrichment enriched(s.fluid, leaflet_at(theta), false, EnrichmentParams{});
+    const Eigen::VectorXd u_sigma = Eigen::VectorXd::Constant(2 * k.size(), 0.5);
+    const ConstrainedSolution a = monolithic.solve(s.fluid, k, u_sigma, Refactorise::always, &enriched);
+    const ConstrainedSolution b = adaptive.solve(s.fluid, k, u_sigma, Refactorise::if_needed, &enriched);
+    EXPECT_LT(relative_difference(a.state, b.state), 1e-8) << theta;
+    EXPECT_LT(relative_difference(a.multipliers, b.multipliers), 1e-8) << theta;
+    EXPECT_LT(relative_difference(a.enriched_pressure, b.enriched_pressure), 1e-8) << theta;
+    EXPECT_EQ(adaptive.counts().factorisations, factorisations) << theta;
+    EXPECT_EQ(adaptive.counts().monolithic_prepares, monolithic_prepares) << theta;
+  }
+  // A refresh (a checkpoint's) forgets the last points: the next placement counts as a move.
+  adaptive.request_refactorisation();
+  const SurfaceInterpolation k = s.at(45.0);
+  const PressureEnrichment enriched(s.fluid, leaflet_at(45.0), false, EnrichmentParams{});
+  adaptive.solve(s.fluid, k, Eigen::VectorXd::Zero(2 * k.size()), Refactorise::if_needed, &enriched);
+  EXPECT_EQ(adaptive.counts().monolithic_prepares, 3);
+  EXPECT_EQ(adaptive.counts().factorisations, 6);
+}
+
 }  // namespace

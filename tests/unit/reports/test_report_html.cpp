@@ -179,6 +179,29 @@ TEST(ReportTiming, DISABLED_DefaultStudySize) {
   fs::remove_all(dir);
 }
 
+// The snapshots illustrate a case; its numbers do not depend on them. A complete case folder
+// without fields.pvd (assembled from other runs) or with a listed file removed gets a note on its
+// page, and the report is written (it used to fail as a whole).
+TEST(ReportHtml, MissingSnapshotsAreANoteOnTheCasePageNotAFailedReport) {
+  const fs::path dir = report_test::fresh_dir("missing_snapshots");
+  test_support::write_synthetic_study(dir);
+  fs::remove(dir / "block_20" / "fields.pvd");
+  const std::string pvd = slurp(dir / "block_10" / "fields.pvd");
+  std::smatch listed;
+  ASSERT_TRUE(std::regex_search(pvd, listed, std::regex("file=\"([^\"]+)\""))) << pvd;
+  ASSERT_TRUE(fs::remove(dir / "block_10" / listed[1].str()));
+  ASSERT_NO_THROW(reports::write_report(dir));
+  const std::string no_pvd = slurp(dir / "report" / "block_20.html");
+  EXPECT_NE(no_pvd.find("has no fields.pvd"), std::string::npos);
+  const std::string one_missing = slurp(dir / "report" / "block_10.html");
+  EXPECT_NE(one_missing.find("fields.pvd lists 1 file that the case folder does not hold (" +
+                             fs::path(listed[1].str()).filename().string() + ")"),
+            std::string::npos);
+  EXPECT_NE(one_missing.find("<h3>t = "), std::string::npos);  // the other snapshots still shown
+  EXPECT_EQ(slurp(dir / "report" / "block_45.html").find("fields.pvd lists"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(ReportErrors, MissingOrMalformedInputNamesTheFile) {
   const fs::path dir = report_test::fresh_dir("errors");
   test_support::write_synthetic_study(dir);

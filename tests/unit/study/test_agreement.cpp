@@ -195,7 +195,9 @@ TEST(ErrorBars, EveryCaseGetsACompanionOnACoarserMeshThatIsNeverRanked) {
   p["base"]["mesh"]["h"] = 0.1;
   p["base"]["uncertainty"]["mesh_ratio"] = 4.0;
   const std::string coarse = protocol_error(p, "a coarse mesh.h = 0.4");
-  EXPECT_NE(coarse.find("base.uncertainty.mesh_ratio"), std::string::npos) << coarse;
+  EXPECT_NE(coarse.find("base.uncertainty.mesh_ratio = 4.0: makes the companion run"), std::string::npos) << coarse;
+  EXPECT_NE(coarse.find("use mesh.h = 0.4 (0.1 x mesh_ratio 4), where mesh.h must lie in (0, 0.25]"), std::string::npos)
+      << coarse;
 }
 
 TEST(ErrorBars, ALadderOfThreeLevelsAddsACompanionAtTheSquaredRatio) {
@@ -217,8 +219,10 @@ TEST(ErrorBars, ALadderOfThreeLevelsAddsACompanionAtTheSquaredRatio) {
   // The coarsest mesh out of range is reported at the key that asked for it.
   p["base"]["uncertainty"]["mesh_ratio"] = 3.0;
   const std::string coarsest = protocol_error(p, "a coarsest mesh.h = 0.36");
-  EXPECT_NE(coarsest.find("base.uncertainty"), std::string::npos) << coarsest;
-  EXPECT_NE(coarsest.find("-coarser"), std::string::npos) << coarsest;
+  EXPECT_NE(coarsest.find("base.uncertainty.levels = 3: makes the companion run"), std::string::npos) << coarsest;
+  EXPECT_NE(coarsest.find("-coarser\" use mesh.h = 0.36 (0.04 x mesh_ratio 3^2), where mesh.h must lie in (0, 0.25]"),
+            std::string::npos)
+      << coarsest;
   // Three levels without a coarser mesh, and four levels, are refused at the key.
   for (const json& bad : {json{{"mesh_ratio", 1.0}, {"levels", 3}}, json{{"mesh_ratio", 2.0}, {"levels", 4}}}) {
     p["base"]["uncertainty"] = bad;

@@ -612,7 +612,7 @@ TEST(ProtocolErrors, CouplingAndTime) {
   EXPECT_ERROR(one_case({{"coupling", {{"absolute_tolerance", -1e-8}}}}), "cases[0].coupling.absolute_tolerance = -1e-08: must be positive");
   EXPECT_ERROR(one_case({{"coupling", {{"max_iterations", 0}}}}), "cases[0].coupling.max_iterations = 0: must lie in [1, 10000]");
   EXPECT_ERROR(one_case({{"coupling", {{"augmented_solve", "cg"}}}}),
-               "cases[0].coupling.augmented_solve = \"cg\": must be one of \"monolithic\", \"bordered\"");
+               "cases[0].coupling.augmented_solve = \"cg\": must be one of \"monolithic\", \"bordered\", \"adaptive\"");
   EXPECT_ERROR(one_case({{"coupling", {{"acceleration", "anderson"}}}}),
                "cases[0].coupling.acceleration = \"anderson\": must be one of \"aitken\", \"constant\"");
   EXPECT_ERROR(one_case({{"fluid", {{"pressure_stabilisation_form", "orthogonal"}}}}),
@@ -830,13 +830,15 @@ TEST(ProtocolErrors, AortaFlowInletAndPeriodicity) {
   EXPECT_EQ(error_of(one_case({{"time", {{"average_cycles", 5}}}})), "");
 }
 
-// coupling.augmented_solve reaches the engine: the bordered solve by default, the monolithic LU
-// when asked (docs/numerics.md, "Two ways to solve the augmented system").
+// coupling.augmented_solve reaches the engine: the adaptive solve by default, the bordered and the
+// monolithic ones when asked (docs/numerics.md, "Ways to solve the augmented system").
 TEST(Resolve, TheAugmentedSolveReachesTheEngine) {
   const auto by_default = study::config_from_json(json::object(), "x");
-  EXPECT_EQ(study::to_case_input(by_default, {}).coupling.augmented_solve, engine::AugmentedSolve::bordered);
+  EXPECT_EQ(study::to_case_input(by_default, {}).coupling.augmented_solve, engine::AugmentedSolve::adaptive);
   const auto monolithic = study::config_from_json({{"coupling", {{"augmented_solve", "monolithic"}}}}, "x");
   EXPECT_EQ(study::to_case_input(monolithic, {}).coupling.augmented_solve, engine::AugmentedSolve::monolithic);
+  const auto bordered = study::config_from_json({{"coupling", {{"augmented_solve", "bordered"}}}}, "x");
+  EXPECT_EQ(study::to_case_input(bordered, {}).coupling.augmented_solve, engine::AugmentedSolve::bordered);
 }
 
 // mesh.refine_y_end reaches the mesh: with the band refined by 2, the rows from the axis up to
