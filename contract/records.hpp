@@ -28,6 +28,7 @@ struct PhaseSeconds {
 // augmented system: counts, not written to series.csv either (status.json sums them).
 struct SolverWork {
   long factorisations = 0;     // LU factorisations (fluid block or augmented matrix), fallbacks included
+  long direct_solves = 0;      // solves by a fresh LU (the monolithic solve right after it factorised)
   long krylov_solves = 0;      // GMRES solves
   long krylov_iterations = 0;  // their iterations
   long krylov_fallbacks = 0;   // GMRES failed on the stale factors: refactorised and solved again
@@ -54,6 +55,7 @@ inline PhaseSeconds operator-(PhaseSeconds a, const PhaseSeconds& b) {
 }
 inline SolverWork& operator+=(SolverWork& a, const SolverWork& b) {
   a.factorisations += b.factorisations;
+  a.direct_solves += b.direct_solves;
   a.krylov_solves += b.krylov_solves;
   a.krylov_iterations += b.krylov_iterations;
   a.krylov_fallbacks += b.krylov_fallbacks;
@@ -63,6 +65,7 @@ inline SolverWork& operator+=(SolverWork& a, const SolverWork& b) {
 }
 inline SolverWork operator-(SolverWork a, const SolverWork& b) {
   a.factorisations -= b.factorisations;
+  a.direct_solves -= b.direct_solves;
   a.krylov_solves -= b.krylov_solves;
   a.krylov_iterations -= b.krylov_iterations;
   a.krylov_fallbacks -= b.krylov_fallbacks;

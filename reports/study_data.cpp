@@ -175,12 +175,12 @@ StudyData load_study(const fs::path& dir) {
           if (fs::exists(p.file))
             c.snapshots.push_back(std::move(p));
           else
-            missing.push_back(p.file.filename().string());
+            missing.push_back(p.file.lexically_relative(c.dir).string());
         }
         if (!missing.empty()) {
           c.snapshot_note = "fields.pvd lists " + std::to_string(missing.size()) + " file" +
                             (missing.size() == 1 ? "" : "s") + " that the case folder does not hold (" + missing.front() +
-                            (missing.size() > 1 ? ", ..." : "") + "): not shown.";
+                            (missing.size() > 1 ? ", ..." : "") + "): those snapshots, or their leaflet, are not shown.";
         }
       }
     }

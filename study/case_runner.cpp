@@ -56,7 +56,8 @@ json status_json(const CaseJob& job, CaseStatus status, const std::string& reaso
     j["phase_s"] = {{"assembly", p.assembly}, {"factorisation", p.factorisation}, {"solve", p.solve},
                     {"placement", p.placement}, {"steps", p.coupling}};
     const contract::SolverWork& w = totals->work;
-    j["solver"] = {{"factorisations", w.factorisations},       {"krylov_solves", w.krylov_solves},
+    j["solver"] = {{"factorisations", w.factorisations},       {"direct_solves", w.direct_solves},
+                   {"krylov_solves", w.krylov_solves},
                    {"krylov_iterations", w.krylov_iterations}, {"krylov_fallbacks", w.krylov_fallbacks},
                    {"column_solves", w.column_solves}, {"monolithic_prepares", w.monolithic_prepares}};
   }

@@ -179,7 +179,7 @@ std::vector<Parameter> build_schema() {
               {"fluid.refactorisation_interval", 10, "[1, inf)", "steps", "LU factorisation every k steps, GMRES on it in between (with fluid.refactorise_above_iterations: the most steps on one factorisation)"}),
       integer(&C::fluid, &FluidConfig::refactorise_above_iterations,
               {"fluid.refactorise_above_iterations", 0, "[0, 30]", "1",
-               "0: refactorise on the step schedule; n > 0 (FSI with the bordered solve): refactorise by need, at the step after one whose GMRES took more than n iterations per solve, and after refactorisation_interval steps on one factorisation (docs/performance.md)"}),
+               "0: refactorise on the step schedule; n > 0 (FSI with the bordered or the adaptive solve): refactorise by need, at the step after one whose GMRES took more than n iterations per solve, and after refactorisation_interval steps on one factorisation (docs/performance.md)"}),
       // inlet
       choice(&C::inlet, &InletConfig::kind,
              {{"paper_pulse", InletKind::paper_pulse}, {"constant", InletKind::constant}, {"ejection_flow", InletKind::ejection_flow}},

@@ -22,7 +22,7 @@ enum class ViscousForm {
 // with the last factorisation, falling back to a fresh factorisation if GMRES does not converge.
 struct LinearSolverParams {
   int refactorisation_interval = 10;  // measured 3.4x faster than 1 at equal results (docs/performance.md)
-  // > 0, FSI steps with the bordered solve only: refactorise "by measured need" instead, when the
+  // > 0, FSI steps with the bordered or the adaptive solve only: refactorise "by measured need" instead, when the
   // previous step's GMRES took more than this many iterations per solve, or when the
   // factorisation has served refactorisation_interval steps (then the most, counted from the last
   // factorisation rather than from step 1). 0: the step-index schedule above.

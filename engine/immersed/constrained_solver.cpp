@@ -114,8 +114,11 @@ void ConstrainedSolver::prepare(const FluidSolver& fluid, const SurfaceInterpola
       ++counts_.monolithic_prepares;
       border_is_current_ = false;  // its fluid LU misses this step's refactorisation, if any
       if (refactorise == Refactorise::if_needed) refactorise = Refactorise::if_moved;
-    } else if (!border_is_current_) {
-      refactorise = Refactorise::always;  // the border's fluid LU is as old as the last moving phase
+    } else {
+      // The augmented LU misses the fluid's refactorisations from here on: a return to rest, even
+      // at the same points, factorises afresh (the symbolic analysis is kept if the pattern is).
+      factorised_points_.clear();
+      if (!border_is_current_) refactorise = Refactorise::always;  // as old as the last moving phase
     }
   }
   if (active_ == AugmentedSolve::bordered) {

@@ -113,12 +113,14 @@ StepRecord CaseModel::record(long n, double t) {
 contract::SolverWork CaseModel::work_totals() const {
   const SolverCounts& f = fluid_->solver_counts();
   contract::SolverWork w{.factorisations = f.factorisations,
+                         .direct_solves = f.direct_solves,
                          .krylov_solves = f.krylov_solves,
                          .krylov_iterations = f.krylov_iterations,
                          .krylov_fallbacks = f.krylov_fallbacks};
   if (fsi_) {
     const ConstrainedSolverCounts& c = fsi_->linear_solver_counts();
     w += {.factorisations = c.factorisations,
+          .direct_solves = c.direct_solves,
           .krylov_solves = c.krylov_solves,
           .krylov_iterations = c.krylov_iterations,
           .krylov_fallbacks = c.krylov_fallbacks,

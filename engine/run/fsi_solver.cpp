@@ -348,7 +348,7 @@ void FsiSolver::request_refactorisation() {
 
 Refactorise FsiSolver::scheduled_refactorisation() const {
   const LinearSolverParams& ls = fluid_.params().linear_solver;
-  if (params_.augmented_solve == AugmentedSolve::bordered && ls.refactorise_above_iterations > 0) {
+  if (params_.augmented_solve != AugmentedSolve::monolithic && ls.refactorise_above_iterations > 0) {
     const bool aged = steps_on_factorisation_ >= ls.refactorisation_interval;
     const bool needed = last_iterations_per_solve_ > ls.refactorise_above_iterations;
     return aged || needed ? Refactorise::always : Refactorise::if_needed;

@@ -104,17 +104,18 @@ TEST(AugmentedSolves, FsiStepsAgreeAndRestingStepsReuseTheFactorisation) {
   EXPECT_EQ(monolithic.monolithic_prepares, 0);  // the count is the adaptive choice's
 }
 
-// Refactorisation by need (LinearSolverParams::refactorise_above_iterations, bordered solve): a
-// step factorises exactly when the previous step's GMRES took more than the threshold per solve,
-// when the factorisation has served `refactorisation_interval` steps, or on the first step; and
-// the motion is the step schedule's (GMRES tolerance 1e-12 on each solve, as above).
+// Refactorisation by need (LinearSolverParams::refactorise_above_iterations, the bordered and the
+// adaptive solve): a step factorises exactly when the previous step's GMRES took more than the
+// threshold per solve, when the factorisation has served `refactorisation_interval` steps, on the
+// first step, or (adaptive) when it switches between its bordered and monolithic solves; and the
+// motion is the step schedule's (GMRES tolerance 1e-12 on each solve, as above).
 TEST(AugmentedSolves, RefactorisationByNeedFollowsTheGmresCountAndKeepsTheMotion) {
   const Mesh mesh = make_half_channel(coarse_channel());
   struct Step {
-    bool factorised;
+    bool factorised, monolithic;
     double iterations_per_solve;
   };
-  auto run = [&](int interval, int threshold, std::vector<double>& theta, std::vector<Step>& steps) {
+  auto run = [&](AugmentedSolve solve, int interval, int threshold, std::vector<double>& theta, std::vector<Step>& steps) {
     ChannelBoundaryOptions bc;
     bc.inlet_pressure = PaperPulse{};
     FluidParams params;
@@ -125,7 +126,7 @@ TEST(AugmentedSolves, RefactorisationByNeedFollowsTheGmresCountAndKeepsTheMotion
     lp.block_deg = 45;
     RigidLeaflet leaflet(lp);
     FsiParams fp;
-    fp.augmented_solve = AugmentedSolve::bordered;
+    fp.augmented_solve = solve;
     fp.scheme = CouplingScheme::geometry_explicit;
     FsiSolver fsi(fluid, leaflet, fp);
     for (int n = 1; n <= 300; ++n) {
@@ -133,34 +134,41 @@ TEST(AugmentedSolves, RefactorisationByNeedFollowsTheGmresCountAndKeepsTheMotion
       fsi.step(n * 1e-3, 1e-3);
       const ConstrainedSolverCounts& after = fsi.linear_solver_counts();
       const long solves = after.krylov_solves - before.krylov_solves;
-      steps.push_back({after.factorisations > before.factorisations,
+      steps.push_back({after.factorisations > before.factorisations, after.monolithic_prepares > before.monolithic_prepares,
                        solves > 0 ? double(after.krylov_iterations - before.krylov_iterations) / double(solves) : 0.0});
       theta.push_back(leaflet.state().positions[0] * 180.0 / std::numbers::pi);
     }
   };
-  std::vector<double> scheduled, by_need;
-  std::vector<Step> scheduled_steps, steps;
-  run(10, 0, scheduled, scheduled_steps);
-  const int interval = 40, threshold = 6;
-  run(interval, threshold, by_need, steps);
-  double worst = 0;
-  for (std::size_t i = 0; i < scheduled.size(); ++i) worst = std::max(worst, std::abs(scheduled[i] - by_need[i]));
-  EXPECT_LT(worst, 1e-7);
-  int age = 0, factorisations = 0, for_need = 0, for_age = 0;
-  for (std::size_t n = 0; n < steps.size(); ++n) {
-    const bool needed = n > 0 && steps[n - 1].iterations_per_solve > threshold;
-    const bool aged = age >= interval;
-    EXPECT_EQ(steps[n].factorised, n == 0 || needed || aged) << "step " << n + 1 << ", age " << age;
-    for_need += n > 0 && needed;
-    for_age += n > 0 && aged && !needed;
-    factorisations += steps[n].factorised;
-    age = steps[n].factorised ? 1 : age + 1;
+  for (const AugmentedSolve solve : {AugmentedSolve::bordered, AugmentedSolve::adaptive}) {
+    const char* name = solve == AugmentedSolve::bordered ? "bordered" : "adaptive";
+    std::vector<double> scheduled, by_need;
+    std::vector<Step> scheduled_steps, steps;
+    run(solve, 10, 0, scheduled, scheduled_steps);
+    const int interval = 40, threshold = 6;
+    run(solve, interval, threshold, by_need, steps);
+    double worst = 0;
+    for (std::size_t i = 0; i < scheduled.size(); ++i) worst = std::max(worst, std::abs(scheduled[i] - by_need[i]));
+    EXPECT_LT(worst, 1e-7) << name;
+    int age = 0, factorisations = 0, for_need = 0, for_age = 0, switches = 0;
+    for (std::size_t n = 0; n < steps.size(); ++n) {
+      const bool needed = n > 0 && steps[n - 1].iterations_per_solve > threshold;
+      const bool aged = age >= interval;
+      const bool switched = n > 0 && steps[n].monolithic != steps[n - 1].monolithic;
+      EXPECT_EQ(steps[n].factorised, n == 0 || needed || aged || switched) << name << ", step " << n + 1 << ", age " << age;
+      for_need += n > 0 && needed;
+      for_age += n > 0 && aged && !needed;
+      switches += switched;
+      factorisations += steps[n].factorised;
+      age = steps[n].factorised ? 1 : age + 1;
+    }
+    int scheduled_factorisations = 0;
+    for (const Step& step : scheduled_steps) scheduled_factorisations += step.factorised;
+    std::printf("%s, by need (threshold %d, at most %d steps): %d factorisations in 300 steps (%d by need, %d by age, "
+                "%d switches); the schedule of 10: %d\n",
+                name, threshold, interval, factorisations, for_need, for_age, switches, scheduled_factorisations);
+    EXPECT_GT(for_need, 0) << name << ": the threshold never acted";
+    EXPECT_EQ(switches > 0, solve == AugmentedSolve::adaptive) << name;
   }
-  int scheduled_factorisations = 0;
-  for (const Step& step : scheduled_steps) scheduled_factorisations += step.factorised;
-  std::printf("by need (threshold %d, at most %d steps): %d factorisations in 300 steps (%d by need, %d by age); "
-              "the schedule of 10: %d\n", threshold, interval, factorisations, for_need, for_age, scheduled_factorisations);
-  EXPECT_GT(for_need, 0) << "the threshold never acted";
 }
 
 }  // namespace

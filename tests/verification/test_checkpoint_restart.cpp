@@ -111,9 +111,10 @@ class LeafletWatch : public Observer {
     theta_min = std::min(theta_min, step.record.theta);
     theta_max = std::max(theta_max, step.record.theta);
     if (step.record.contact == static_cast<int>(Contact::block_stop)) ++steps_at_block;
+    monolithic_prepares += step.record.work.monolithic_prepares;
   }
   double theta_min = 1e300, theta_max = -1e300;
-  long steps_at_block = 0;
+  long steps_at_block = 0, monolithic_prepares = 0;
 };
 
 // ---------------------------------------------------------------- the valve (paper Test 1)
@@ -170,7 +171,7 @@ struct RunResult {
   RunSummary summary;
   std::vector<double> accumulated;
   double theta_min = 0, theta_max = 0;
-  long steps_at_block = 0;
+  long steps_at_block = 0, monolithic_prepares = 0;
 };
 
 // One run of `input` (fresh, or resumed from its folder's checkpoint), optionally killed.
@@ -190,6 +191,7 @@ RunResult run_case(const CaseInput& input, bool resume, long kill_at) {
   r.theta_min = watch.theta_min;
   r.theta_max = watch.theta_max;
   r.steps_at_block = watch.steps_at_block;
+  r.monolithic_prepares = watch.monolithic_prepares;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
@@ -301,6 +303,8 @@ TEST(CheckpointRestart, ValveWithTheAdaptiveSolveRestartsBitIdenticallyOnTheStop
       },
       240, second_kill_step);
   EXPECT_GT(full.steps_at_block, 240 - second_restart_step);  // at rest from before the checkpoint on
+  EXPECT_GT(full.monolithic_prepares, 240 - second_restart_step);  // and solved monolithic there
+  EXPECT_LT(full.monolithic_prepares, full.steps_at_block + 2);   // and only there
 }
 
 // A protocol's time defaults: BDF2 for fluid and leaflet (time.integrator bdf2), the steady SUPG

@@ -155,18 +155,18 @@ TEST_F(StudyContract, EveryCaseFileReadsBackAsDocumented) {
     EXPECT_LE(parts, steps * 1.001 + 1e-3);  // timer granularity
     // What the linear solvers did: counts, consistent with one another.
     const json& solver = status.at("solver");
-    for (const char* k : {"factorisations", "krylov_solves", "krylov_iterations", "krylov_fallbacks", "column_solves",
-                          "monolithic_prepares"})
+    for (const char* k : {"factorisations", "direct_solves", "krylov_solves", "krylov_iterations", "krylov_fallbacks",
+                          "column_solves", "monolithic_prepares"})
       EXPECT_GE(solver.at(k).get<long>(), 0) << k;
     EXPECT_GE(solver.at("krylov_iterations").get<long>(), solver.at("krylov_solves").get<long>());
     EXPECT_LE(solver.at("krylov_fallbacks").get<long>(), solver.at("factorisations").get<long>());
     if (spec.config.time.mode == TimeMode::transient) {
       // one solve or more per step: GMRES, or a direct solve right after a factorisation (the
       // adaptive solve's monolithic steps); its bordered steps build the Schur complement
-      EXPECT_GE(solver.at("krylov_solves").get<long>() + solver.at("factorisations").get<long>(),
-                status.at("steps").get<long>());
-      EXPECT_LE(solver.at("monolithic_prepares").get<long>(), solver.at("krylov_solves").get<long>() +
-                                                                 solver.at("factorisations").get<long>());
+      const long solves = solver.at("krylov_solves").get<long>() + solver.at("direct_solves").get<long>();
+      EXPECT_GE(solves, status.at("steps").get<long>());
+      EXPECT_LE(solver.at("direct_solves").get<long>(), solver.at("factorisations").get<long>());
+      EXPECT_LE(solver.at("monolithic_prepares").get<long>(), solves);
       EXPECT_GE(solver.at("factorisations").get<long>(), 1);
       EXPECT_GT(solver.at("column_solves").get<long>(), 0);
     }

@@ -96,11 +96,13 @@ TEST(AugmentedSolves, BorderedFollowsAMovedSurfaceWithoutRefactorising) {
 }
 
 // The adaptive solve: bordered when the surface points differ from the last prepare's, monolithic
-// while they are the same. Placements 45, 45, 45, 60, 60, 45 degrees (no refactorisation asked):
-// the first placement after the start is a move (bordered, the fluid block factorised); a rest
-// factorises the augmented matrix once and then reuses it; a move after a rest refactorises the
-// fluid block (its LU is as old as the last move); a rest at other points factorises again. Every
-// solution agrees with the monolithic LU's (1e-8, as above).
+// while they are the same. Placements 45, 45, 45, 60, 45, 45, 60, 60 degrees (no refactorisation
+// asked): the first placement after the start is a move (bordered, the fluid block factorised); a
+// rest factorises the augmented matrix once and then reuses it; a move after a rest refactorises
+// the fluid block (its LU is as old as the last move), a move after a move does not; a rest after
+// a move factorises again, even at the points of the last augmented LU (which missed the fluid's
+// refactorisations meanwhile), and at other points. Every solution agrees with the monolithic
+// LU's (1e-8, as above).
 TEST(AugmentedSolves, AdaptiveSolvesMonolithicAtRestAndBorderedWhileTheSurfaceMoves) {
   ValveSystem s;
   ConstrainedSolver adaptive(s.fluid.params().linear_solver, AugmentedSolve::adaptive);
@@ -109,7 +111,8 @@ TEST(AugmentedSolves, AdaptiveSolvesMonolithicAtRestAndBorderedWhileTheSurfaceMo
     double theta;
     long factorisations, monolithic_prepares;
   };
-  const Expected placements[] = {{45.0, 1, 0}, {45.0, 2, 1}, {45.0, 2, 2}, {60.0, 3, 2}, {60.0, 4, 3}, {45.0, 5, 3}};
+  const Expected placements[] = {{45.0, 1, 0}, {45.0, 2, 1}, {45.0, 2, 2}, {60.0, 3, 2},
+                                 {45.0, 3, 2}, {45.0, 4, 3}, {60.0, 5, 3}, {60.0, 6, 4}};
   for (const auto& [theta, factorisations, monolithic_prepares] : placements) {
     const SurfaceInterpolation k = s.at(theta);
     const PressureEnrichment enriched(s.fluid, leaflet_at(theta), false, EnrichmentParams{});
@@ -127,8 +130,8 @@ TEST(AugmentedSolves, AdaptiveSolvesMonolithicAtRestAndBorderedWhileTheSurfaceMo
   const SurfaceInterpolation k = s.at(45.0);
   const PressureEnrichment enriched(s.fluid, leaflet_at(45.0), false, EnrichmentParams{});
   adaptive.solve(s.fluid, k, Eigen::VectorXd::Zero(2 * k.size()), Refactorise::if_needed, &enriched);
-  EXPECT_EQ(adaptive.counts().monolithic_prepares, 3);
-  EXPECT_EQ(adaptive.counts().factorisations, 6);
+  EXPECT_EQ(adaptive.counts().monolithic_prepares, 4);
+  EXPECT_EQ(adaptive.counts().factorisations, 7);
 }
 
 }  // namespace

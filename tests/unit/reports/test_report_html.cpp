@@ -195,7 +195,7 @@ TEST(ReportHtml, MissingSnapshotsAreANoteOnTheCasePageNotAFailedReport) {
   EXPECT_NE(no_pvd.find("has no fields.pvd"), std::string::npos);
   const std::string one_missing = slurp(dir / "report" / "block_10.html");
   EXPECT_NE(one_missing.find("fields.pvd lists 1 file that the case folder does not hold (" +
-                             fs::path(listed[1].str()).filename().string() + ")"),
+                             fs::path(listed[1].str()).string() + "): those snapshots, or their leaflet, are not shown"),
             std::string::npos);
   EXPECT_NE(one_missing.find("<h3>t = "), std::string::npos);  // the other snapshots still shown
   EXPECT_EQ(slurp(dir / "report" / "block_45.html").find("fields.pvd lists"), std::string::npos);
