@@ -6,7 +6,7 @@
 // Outside valgrind the client requests do nothing and the program just prints the step times.
 // The time schemes: euler = the engine's default (Euler, the transient SUPG τ), bdf2 = a protocol's
 // (BDF2 for fluid and leaflet, the steady τ).
-// Usage: profile_step [n=32] [monolithic|bordered|fluid] [implicit|explicit] [first=41] [count=10]
+// Usage: profile_step [n=32] [monolithic|bordered|adaptive|fluid] [implicit|explicit] [first=41] [count=10]
 //                     [euler|bdf2]
 #include <chrono>
 #include <cstdio>
@@ -35,10 +35,10 @@ int main(int argc, char** argv) {
   const int first = argc > 4 ? std::atoi(argv[4]) : 41;
   const int count = argc > 5 ? std::atoi(argv[5]) : 10;
   const std::string time = argc > 6 ? argv[6] : "euler";
-  if (n < 2 || first < 1 || count < 1 || (solve != "monolithic" && solve != "bordered" && solve != "fluid") ||
+  if (n < 2 || first < 1 || count < 1 || (solve != "monolithic" && solve != "bordered" && solve != "adaptive" && solve != "fluid") ||
       (scheme != "implicit" && scheme != "explicit") || (time != "euler" && time != "bdf2")) {
     std::fprintf(stderr,
-                 "usage: profile_step [n=32] [monolithic|bordered|fluid] [implicit|explicit] [first=41] [count=10] "
+                 "usage: profile_step [n=32] [monolithic|bordered|adaptive|fluid] [implicit|explicit] [first=41] [count=10] "
                  "[euler|bdf2]\n");
     return 2;
   }
@@ -58,7 +58,9 @@ int main(int argc, char** argv) {
   RigidLeaflet leaflet(lp);
   FsiParams params;
   params.scheme = scheme == "explicit" ? CouplingScheme::geometry_explicit : CouplingScheme::implicit;
-  params.augmented_solve = solve == "bordered" ? AugmentedSolve::bordered : AugmentedSolve::monolithic;
+  params.augmented_solve = solve == "bordered"   ? AugmentedSolve::bordered
+                          : solve == "adaptive" ? AugmentedSolve::adaptive
+                                                : AugmentedSolve::monolithic;
   FsiSolver fsi(fluid, leaflet, params);
   const double dt = 1e-3;
   std::printf("h = 1/%d (%d vertices), %s, %s, %s, profiled steps %d..%d\n", n, mesh.num_vertices(), solve.c_str(),

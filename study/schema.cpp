@@ -240,7 +240,7 @@ std::vector<Parameter> build_schema() {
               {"adaptive", AugmentedSolveKind::adaptive}},
              {"coupling.augmented_solve", "adaptive", "", "",
               "the (u, p, e, λ) system: its LU when the leaflet moved (monolithic), the fluid's LU bordered by the Schur complement of e, λ "
-              "(bordered), or bordered while the leaflet moves and monolithic while it rests (adaptive, the default: 16 % less wall time "
+              "(bordered), or bordered while the leaflet moves and monolithic while it rests (adaptive, the default: 10 % less wall time "
               "than bordered on the default study, docs/performance.md); same solution to the GMRES tolerance"}),
       number(&C::coupling, &CouplingConfig::relaxation,
              {"coupling.relaxation", 0.5, "[0.05, 1]", "1", "initial (Aitken) or fixed (constant) relaxation"}),
