@@ -5,7 +5,7 @@
 // constant relaxation. Each FSI variant with the bordered solve and the monolithic one (the
 // default: the augmented LU, refactorised in every step in which the leaflet moved).
 // Usage: fsi_step [n=32] [interval=10] [all|bordered|monolithic|both|adaptive] [cycle|opening|short] [r=1]
-//                 [euler|bdf2] [need=0]
+//                 [euler|bdf2] [need=0] [cost=0]
 // (refactorisation interval of the linear solver; "all" adds constant relaxation,
 // bordered/monolithic run only that solve (both and all add the adaptive one: bordered while the
 // leaflet moves, monolithic while it rests; "adaptive" runs the three geometry-explicit rows and the
@@ -15,7 +15,8 @@
 // leaflet: euler = the engine's default (Euler, the transient SUPG τ), bdf2 = a protocol's (BDF2,
 // the steady τ); need > 0: the bordered FSI steps refactorise by need,
 // LinearSolverParams::refactorise_above_iterations = need, with `interval` the most steps on one
-// factorisation (the fluid-only rows keep the step schedule))
+// factorisation (the fluid-only rows keep the step schedule); cost > 0: while the augmented LU
+// serves (monolithic, adaptive at rest) refactorise by cost, LinearSolverParams::refactorisation_cost = cost)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -37,6 +38,7 @@ namespace {
 int first_step = 21, last_step = 220;  // the opening phase; "cycle": 1..800, the whole first cycle
 TimeScheme time_scheme = TimeScheme::euler;
 int refactorise_above_iterations = 0;
+double refactorisation_cost = 0;
 
 struct Timing {
   double mean_ms = 0, mean_iterations = 0;
@@ -53,6 +55,7 @@ Timing run(const Mesh& mesh, int interval, int kind, CouplingParams::Acceleratio
   FluidParams fp;
   fp.linear_solver.refactorisation_interval = interval;
   fp.linear_solver.refactorise_above_iterations = refactorise_above_iterations;
+  if (kind != 0) fp.linear_solver.refactorisation_cost = refactorisation_cost;
   fp.time_scheme = time_scheme;
   fp.supg_time_scale = time_scheme == TimeScheme::euler;
   FluidSolver fluid(mesh, fp, channel_boundaries(bc));
@@ -126,6 +129,7 @@ int main(int argc, char** argv) {
   if (argc > 4 && std::string(argv[4]) == "short") last_step = 60;
   if (argc > 6 && std::string(argv[6]) == "bdf2") time_scheme = TimeScheme::bdf2;
   if (argc > 7) refactorise_above_iterations = std::atoi(argv[7]);
+  if (argc > 8) refactorisation_cost = std::atof(argv[8]);
   std::printf("h = 1/%d%s (%d vertices), refactorisation interval %d%s, steps %d..%d, %s, mean per step\n", n,
               r > 1.0 ? (", Gmsh, cells h/" + std::to_string(r) + " in the sweep").c_str() : "", mesh.num_vertices(),
               interval,
@@ -134,6 +138,8 @@ int main(int argc, char** argv) {
                      " GMRES iterations per solve)").c_str()
                   : "",
               first_step, last_step, time_scheme == TimeScheme::bdf2 ? "BDF2, steady SUPG tau" : "Euler, transient SUPG tau");
+  if (refactorisation_cost > 0)
+    std::printf("the augmented LU refactorised by cost: a factorisation worth %g GMRES iterations\n", refactorisation_cost);
   std::printf("| variant | step [ms] | / fluid-only | coupling iterations (mean, max) | solves per step | GMRES per solve | factorisations | sparse column solves per step |\n|---|---|---|---|---|---|---|---|\n");
   const Timing fluid = run(mesh, interval, 0, CouplingParams::Acceleration::aitken, 0);
   const Timing direct = run(mesh, 1, 0, CouplingParams::Acceleration::aitken, 0);

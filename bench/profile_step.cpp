@@ -7,7 +7,8 @@
 // The time schemes: euler = the engine's default (Euler, the transient SUPG τ), bdf2 = a protocol's
 // (BDF2 for fluid and leaflet, the steady τ).
 // Usage: profile_step [n=32] [monolithic|bordered|adaptive|fluid] [implicit|explicit] [first=41] [count=10]
-//                     [euler|bdf2]
+//                     [euler|bdf2] [cost=0]
+// (cost > 0: the augmented LU refactorised by cost, LinearSolverParams::refactorisation_cost)
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
       (scheme != "implicit" && scheme != "explicit") || (time != "euler" && time != "bdf2")) {
     std::fprintf(stderr,
                  "usage: profile_step [n=32] [monolithic|bordered|adaptive|fluid] [implicit|explicit] [first=41] [count=10] "
-                 "[euler|bdf2]\n");
+                 "[euler|bdf2] [cost=0]\n");
     return 2;
   }
   ChannelMeshParams mp;
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
   FluidParams fp;
   fp.time_scheme = time_scheme;
   fp.supg_time_scale = time_scheme == TimeScheme::euler;
+  if (solve != "fluid" && argc > 7) fp.linear_solver.refactorisation_cost = std::atof(argv[7]);
   FluidSolver fluid(mesh, fp, channel_boundaries(bc));
   RigidLeafletParams lp;
   lp.block_deg = 45;
@@ -67,6 +69,8 @@ int main(int argc, char** argv) {
               scheme.c_str(), time.c_str(), first, first + count - 1);
   for (int k = 1; k < first + count; ++k) {
     if (k == first) CALLGRIND_START_INSTRUMENTATION;
+    const SolverCounts fluid_before = fluid.solver_counts();
+    const ConstrainedSolverCounts fsi_before = fsi.linear_solver_counts();
     const auto start = std::chrono::steady_clock::now();
     int iterations = 1;
     if (solve == "fluid")
@@ -74,10 +78,26 @@ int main(int argc, char** argv) {
     else
       iterations = fsi.step(k * dt, dt).coupling_iterations;
     const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (k >= first && solve == "fluid") std::printf("step %d: %.1f ms\n", k, ms);
+    // The linear solver's work in this step: GMRES iterations / GMRES solves, direct solves,
+    // factorisations (the fluid's counts for the tube, the augmented solver's for the valve).
+    const SolverCounts f = fluid.solver_counts();
+    const ConstrainedSolverCounts c = fsi.linear_solver_counts();
+    const long gmres = solve == "fluid" ? f.krylov_iterations - fluid_before.krylov_iterations
+                                        : c.krylov_iterations - fsi_before.krylov_iterations;
+    const long krylov_solves = solve == "fluid" ? f.krylov_solves - fluid_before.krylov_solves
+                                                : c.krylov_solves - fsi_before.krylov_solves;
+    const long direct = solve == "fluid" ? f.direct_solves - fluid_before.direct_solves
+                                         : c.direct_solves - fsi_before.direct_solves;
+    const long factorisations = solve == "fluid" ? f.factorisations - fluid_before.factorisations
+                                                 : c.factorisations - fsi_before.factorisations;
+    if (k >= first && solve == "fluid")
+      std::printf("step %d: %.1f ms, GMRES %ld in %ld solves, direct %ld, factorisations %ld\n", k, ms, gmres,
+                  krylov_solves, direct, factorisations);
     if (k >= first && solve != "fluid")
-      std::printf("step %d: %.1f ms, theta %.3f deg, coupling iterations %d\n", k, ms,
-                  RigidLeaflet::theta_deg(leaflet.state()), iterations);
+      std::printf("step %d: %.1f ms, theta %.3f deg, coupling iterations %d, GMRES %ld in %ld solves, direct %ld, "
+                  "factorisations %ld\n",
+                  k, ms, RigidLeaflet::theta_deg(leaflet.state()), iterations, gmres, krylov_solves, direct,
+                  factorisations);
   }
   CALLGRIND_STOP_INSTRUMENTATION;
   return 0;

@@ -46,6 +46,7 @@ struct FluidConfig {
   PressureStabilisationKind pressure_stabilisation_form{};
   int refactorisation_interval{};   // LU every k steps (1 = every step)
   int refactorise_above_iterations{};  // 0: the schedule; n: LU when GMRES needs more than n per solve
+  double refactorisation_cost{};       // 0: the schedule; F: the augmented LU by cost, F GMRES iterations' worth
   bool operator==(const FluidConfig&) const = default;
 };
 

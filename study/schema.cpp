@@ -180,6 +180,12 @@ std::vector<Parameter> build_schema() {
       integer(&C::fluid, &FluidConfig::refactorise_above_iterations,
               {"fluid.refactorise_above_iterations", 0, "[0, 30]", "1",
                "0: refactorise on the step schedule; n > 0 (FSI with the bordered or the adaptive solve): refactorise by need, at the step after one whose GMRES took more than n iterations per solve, and after refactorisation_interval steps on one factorisation (docs/performance.md)"}),
+      number(&C::fluid, &FluidConfig::refactorisation_cost,
+             {"fluid.refactorisation_cost", 15.0, "[0, inf)", "GMRES iterations",
+              "what an LU factorisation is worth in GMRES iterations: while the augmented LU serves (the monolithic "
+              "solve, the adaptive one at rest) it is refactorised by cost, once the last step's GMRES iterations reach "
+              "the mean cost per step since the factorisation (at most fluid.refactorisation_interval steps on one); 0: "
+              "the step schedule (15 measured best on this project's machine at h = 1/32 and 1/64, docs/performance.md)"}),
       // inlet
       choice(&C::inlet, &InletConfig::kind,
              {{"paper_pulse", InletKind::paper_pulse}, {"constant", InletKind::constant}, {"ejection_flow", InletKind::ejection_flow}},

@@ -62,6 +62,7 @@ engine::FluidParams fluid_of(const CaseConfig& c) {
                                       : engine::PressureStabilisationForm::full;
   p.linear_solver.refactorisation_interval = c.fluid.refactorisation_interval;
   p.linear_solver.refactorise_above_iterations = c.fluid.refactorise_above_iterations;
+  p.linear_solver.refactorisation_cost = c.fluid.refactorisation_cost;
   return p;
 }
 
@@ -113,7 +114,7 @@ engine::FsiParams coupling_of(const CaseConfig& c) {
 }
 
 // Engine parameter names that are not the protocol's: engine name -> protocol path.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 29> kRenamed{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 30> kRenamed{{
     {"mesh.length", "geometry.length"},
     {"mesh.height", "geometry.height"},
     {"mesh.wall_profile", "geometry.sinus_amplitude"},
@@ -128,6 +129,7 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 29> kRenamed
     {"mesh.leaflet_region.length", "valve.length"},
     {"linear_solver.refactorisation_interval", "fluid.refactorisation_interval"},
     {"linear_solver.refactorise_above_iterations", "fluid.refactorise_above_iterations"},
+    {"linear_solver.refactorisation_cost", "fluid.refactorisation_cost"},
     {"pulse.t1", "inlet.t1"},
     {"pulse.t2", "inlet.t2"},
     {"pulse.t3", "inlet.t3"},

@@ -1,3 +1,4 @@
+#include <cmath>
 #include "engine/fluid/fluid_params.hpp"
 
 #include <set>
@@ -18,6 +19,8 @@ void validate(const FluidParams& params, const std::vector<BoundarySpec>& bounda
           "must be at least 1");
   require(ls.refactorise_above_iterations >= 0, "linear_solver.refactorise_above_iterations",
           ls.refactorise_above_iterations, "must be non-negative (0: off)");
+  require(ls.refactorisation_cost >= 0.0 && std::isfinite(ls.refactorisation_cost), "linear_solver.refactorisation_cost",
+          ls.refactorisation_cost, "must be finite and non-negative (0: off)");
   require(ls.krylov_tolerance > 0.0 && ls.krylov_tolerance < 1.0, "linear_solver.krylov_tolerance",
           ls.krylov_tolerance, "must lie in (0, 1)");
   require(ls.max_krylov_iterations >= 1, "linear_solver.max_krylov_iterations", ls.max_krylov_iterations,

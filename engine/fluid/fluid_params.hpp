@@ -27,6 +27,12 @@ struct LinearSolverParams {
   // factorisation has served refactorisation_interval steps (then the most, counted from the last
   // factorisation rather than from step 1). 0: the step-index schedule above.
   int refactorise_above_iterations = 0;
+  // > 0, FSI steps while the augmented LU serves (the monolithic solve, the adaptive one at rest):
+  // refactorise "by cost" instead of on the step schedule, when the last step's GMRES iterations
+  // reach the mean cost per step since the factorisation, counted in GMRES iterations with a
+  // factorisation worth this many (docs/performance.md, "By cost"); refactorisation_interval
+  // stays the most steps on one factorisation. 0: the step-index schedule.
+  double refactorisation_cost = 0;
   double krylov_tolerance = 1e-12;  // on |b - A x| / |b|
   int max_krylov_iterations = 30;
   // The augmented solves start GMRES from the last solution of the same kind (the previous

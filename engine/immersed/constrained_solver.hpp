@@ -104,6 +104,7 @@ class ConstrainedSolver {
                             const PressureEnrichment* enrichment = nullptr) const;
 
   const ConstrainedSolverCounts& counts() const;
+  AugmentedSolve active() const { return active_; }  // the last prepare's: bordered or monolithic
   // Drops the factors and the symbolic analysis: the next prepare() factorises afresh (see
   // FluidSolver::request_refactorisation).
   void request_refactorisation();

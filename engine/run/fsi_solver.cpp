@@ -344,16 +344,29 @@ void FsiSolver::request_refactorisation() {
   constrained_.request_refactorisation();
   steps_on_factorisation_ = 0;
   last_iterations_per_solve_ = 0;
+  last_step_iterations_ = 0;
+  iterations_on_factorisation_ = 0;
 }
 
 Refactorise FsiSolver::scheduled_refactorisation() const {
   const LinearSolverParams& ls = fluid_.params().linear_solver;
+  const bool on_motion = params_.augmented_solve == AugmentedSolve::monolithic && params_.refactorise_every_step;
+  // By cost while the augmented LU serves: with K steps on it, S GMRES iterations in them and
+  // the factorisation worth F, the mean cost per step is (F + S) / K; once the last step alone
+  // costs that much, a further step on the aging LU (whose GMRES count grows with its age) would
+  // raise the mean, and a fresh LU starts a cheaper round.
+  if (ls.refactorisation_cost > 0.0 && params_.augmented_solve != AugmentedSolve::bordered &&
+      constrained_.active() == AugmentedSolve::monolithic && steps_on_factorisation_ > 0) {
+    const bool aged = steps_on_factorisation_ >= ls.refactorisation_interval;
+    const bool dearer = static_cast<double>(last_step_iterations_ * steps_on_factorisation_) >=
+                        ls.refactorisation_cost + static_cast<double>(iterations_on_factorisation_);
+    return aged || dearer ? Refactorise::always : on_motion ? Refactorise::if_moved : Refactorise::if_needed;
+  }
   if (params_.augmented_solve != AugmentedSolve::monolithic && ls.refactorise_above_iterations > 0) {
     const bool aged = steps_on_factorisation_ >= ls.refactorisation_interval;
     const bool needed = last_iterations_per_solve_ > ls.refactorise_above_iterations;
     return aged || needed ? Refactorise::always : Refactorise::if_needed;
   }
-  const bool on_motion = params_.augmented_solve == AugmentedSolve::monolithic && params_.refactorise_every_step;
   return fluid_.refactorises_at(fluid_.steps_taken() + 1) ? Refactorise::always
          : on_motion                                      ? Refactorise::if_moved
                                                           : Refactorise::if_needed;
@@ -362,8 +375,11 @@ Refactorise FsiSolver::scheduled_refactorisation() const {
 void FsiSolver::note_solver_use(const ConstrainedSolverCounts& before) {
   const ConstrainedSolverCounts& now = constrained_.counts();
   // A factorisation during the step (scheduled, the first, or a GMRES fallback) starts the count.
-  steps_on_factorisation_ = now.factorisations != factorisations_seen_ ? 1 : steps_on_factorisation_ + 1;
+  const bool factorised = now.factorisations != factorisations_seen_;
+  steps_on_factorisation_ = factorised ? 1 : steps_on_factorisation_ + 1;
   factorisations_seen_ = now.factorisations;
+  last_step_iterations_ = now.krylov_iterations - before.krylov_iterations;
+  iterations_on_factorisation_ = (factorised ? 0 : iterations_on_factorisation_) + last_step_iterations_;
   const long solves = now.krylov_solves - before.krylov_solves;
   last_iterations_per_solve_ =
       solves > 0 ? static_cast<double>(now.krylov_iterations - before.krylov_iterations) / static_cast<double>(solves) : 0.0;

@@ -125,12 +125,15 @@ class FsiSolver {
   Eigen::VectorXd previous_velocities_;  // ω^{n-1}, for the explicit extrapolation
   FsiStepReport report_;
   double placement_seconds_ = 0;
-  // The refactorisation by need (LinearSolverParams::refactorise_above_iterations): the steps
-  // solved on the current factorisation, the previous step's GMRES iterations per solve, and
-  // the counts they are measured against. request_refactorisation clears them, so that a run
+  // The refactorisation by need (LinearSolverParams::refactorise_above_iterations) and by cost
+  // (refactorisation_cost): the steps solved on the current factorisation, the previous step's
+  // GMRES iterations per solve and in all, those of every step on the factorisation, and the
+  // counts they are measured against. request_refactorisation clears them, so that a run
   // restarted from a checkpoint follows the same schedule.
   long steps_on_factorisation_ = 0;
   double last_iterations_per_solve_ = 0;
+  long last_step_iterations_ = 0;
+  long iterations_on_factorisation_ = 0;
   long factorisations_seen_ = 0;
   Refactorise scheduled_refactorisation() const;
   void note_solver_use(const ConstrainedSolverCounts& before);

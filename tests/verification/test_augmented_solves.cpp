@@ -171,4 +171,77 @@ TEST(AugmentedSolves, RefactorisationByNeedFollowsTheGmresCountAndKeepsTheMotion
   }
 }
 
+// Refactorisation by cost (LinearSolverParams::refactorisation_cost F, the adaptive solve under a
+// protocol's time defaults: BDF2 and the steady τ, whose GMRES count grows with the LU's age): a
+// step after a monolithic one (the leaflet at rest) factorises exactly when the previous step's
+// GMRES iterations times the steps on the factorisation reached F plus the iterations of those
+// steps, or the factorisation served `refactorisation_interval` steps, or the solve switches; a
+// step after a bordered one (moving) keeps the step schedule. The motion is the schedule's (GMRES
+// tolerance 1e-12, as above), and the resting steps take fewer GMRES iterations than on the
+// schedule.
+TEST(AugmentedSolves, RefactorisationByCostAtRestFollowsTheMeanCostAndKeepsTheMotion) {
+  const Mesh mesh = make_half_channel(coarse_channel());
+  struct Step {
+    bool factorised, monolithic;
+    long iterations;
+  };
+  const int interval = 10;
+  const double cost = 15;
+  auto run = [&](double refactorisation_cost, std::vector<double>& theta, std::vector<Step>& steps) {
+    ChannelBoundaryOptions bc;
+    bc.inlet_pressure = PaperPulse{};
+    FluidParams params;
+    params.time_scheme = TimeScheme::bdf2;
+    params.supg_time_scale = false;
+    params.linear_solver.refactorisation_interval = interval;
+    params.linear_solver.refactorisation_cost = refactorisation_cost;
+    FluidSolver fluid(mesh, params, channel_boundaries(bc));
+    RigidLeafletParams lp;
+    lp.block_deg = 45;
+    lp.time_scheme = TimeScheme::bdf2;
+    RigidLeaflet leaflet(lp);
+    FsiParams fp;
+    fp.augmented_solve = AugmentedSolve::adaptive;
+    fp.scheme = CouplingScheme::geometry_explicit;
+    FsiSolver fsi(fluid, leaflet, fp);
+    for (int n = 1; n <= 400; ++n) {
+      const ConstrainedSolverCounts before = fsi.linear_solver_counts();
+      fsi.step(n * 1e-3, 1e-3);
+      const ConstrainedSolverCounts& after = fsi.linear_solver_counts();
+      steps.push_back({after.factorisations > before.factorisations, after.monolithic_prepares > before.monolithic_prepares,
+                       after.krylov_iterations - before.krylov_iterations});
+      theta.push_back(leaflet.state().positions[0] * 180.0 / std::numbers::pi);
+    }
+  };
+  std::vector<double> scheduled, by_cost;
+  std::vector<Step> scheduled_steps, steps;
+  run(0, scheduled, scheduled_steps);
+  run(cost, by_cost, steps);
+  double worst = 0;
+  for (std::size_t i = 0; i < scheduled.size(); ++i) worst = std::max(worst, std::abs(scheduled[i] - by_cost[i]));
+  EXPECT_LT(worst, 1e-7);
+  long age = 0, iterations = 0, for_cost = 0, rest_scheduled = 0, rest_by_cost = 0;
+  for (std::size_t n = 0; n < steps.size(); ++n) {
+    const bool switched = n > 0 && steps[n].monolithic != steps[n - 1].monolithic;
+    bool expected = n == 0 || switched;
+    if (n > 0 && steps[n - 1].monolithic) {
+      const bool dearer = double(steps[n - 1].iterations * age) >= cost + double(iterations);
+      expected = expected || dearer || age >= interval;
+      for_cost += dearer && !switched;
+    } else if (n > 0) {
+      expected = expected || n % interval == 0;  // step n + 1 on the schedule of steps 1, 11, 21, ...
+    }
+    EXPECT_EQ(steps[n].factorised, expected) << "step " << n + 1 << ", age " << age << ", iterations " << iterations;
+    age = steps[n].factorised ? 1 : age + 1;
+    iterations = (steps[n].factorised ? 0 : iterations) + steps[n].iterations;
+    if (steps[n].monolithic) rest_by_cost += steps[n].iterations;
+    if (scheduled_steps[n].monolithic) rest_scheduled += scheduled_steps[n].iterations;
+  }
+  std::printf("by cost (F = %g, at most %d steps): %ld factorisations for the cost; GMRES iterations at rest %ld "
+              "against %ld on the schedule\n",
+              cost, interval, for_cost, rest_by_cost, rest_scheduled);
+  EXPECT_GT(for_cost, 0) << "the cost never acted";
+  EXPECT_LT(rest_by_cost, rest_scheduled);
+}
+
 }  // namespace

@@ -346,6 +346,24 @@ TEST(CheckpointRestart, ValveRefactorisedByNeedRestartsBitIdentically) {
   });
 }
 
+// Refactorisation by cost (fluid.refactorisation_cost, a protocol's default with the adaptive
+// solve): the steps on the factorisation and their GMRES iterations decide at rest, and both
+// restart from the checkpoint's refresh. Killed on the 45° stop, where the rule acts.
+TEST(CheckpointRestart, ValveRefactorisedByCostRestartsBitIdenticallyOnTheStop) {
+  const test_support::ProtocolTimeDefaults defaults = test_support::protocol_time_defaults();
+  const RunResult full = expect_exact_restart(
+      "valve_by_cost",
+      [&](CaseInput& in) {
+        in.fluid.time_scheme = in.structure->time_scheme = defaults.scheme;
+        in.fluid.supg_time_scale = defaults.supg_time_scale;
+        in.coupling.augmented_solve = AugmentedSolve::adaptive;
+        in.coupling.scheme = CouplingScheme::geometry_explicit;
+        in.fluid.linear_solver.refactorisation_cost = 15;
+      },
+      240, second_kill_step);
+  EXPECT_GT(full.monolithic_prepares, 240 - second_restart_step);  // at rest, where the cost decides
+}
+
 // ---------------------------------------------------------------- the tube without valve
 
 // Objects built by hand, for the checkpoint functions tested below the entry point.

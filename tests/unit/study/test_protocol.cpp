@@ -199,7 +199,7 @@ TEST(ShippedProtocol, RoundTripOfEveryCase) {
 
 TEST(Resolve, EveryKeyPresent) {
   const json j = study::to_json(study::default_config());
-  const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 7},     {"fluid", 9},   {"inlet", 12},
+  const std::pair<const char*, std::size_t> sizes[] = {{"geometry", 9}, {"mesh", 7},     {"fluid", 10},   {"inlet", 12},
                                                        {"valve", 11},   {"coupling", 7}, {"surface", 3}, {"time", 8},
                                                        {"sections", 7}, {"output", 2},   {"limits", 2},
                                                        {"uncertainty", 4}, {"reference", 2}};
