@@ -185,7 +185,7 @@ std::vector<Parameter> build_schema() {
               "what an LU factorisation is worth in GMRES iterations: while the augmented LU serves (the monolithic "
               "solve, the adaptive one at rest) it is refactorised by cost, once the last step's GMRES iterations reach "
               "the mean cost per step since the factorisation (at most fluid.refactorisation_interval steps on one); 0: "
-              "the step schedule (15 measured best on this project's machine at h = 1/32 and 1/64, docs/performance.md)"}),
+              "the step schedule (15: within the noise of the best measured at h = 1/32 and 1/64, docs/performance.md \"By cost\")"}),
       // inlet
       choice(&C::inlet, &InletConfig::kind,
              {{"paper_pulse", InletKind::paper_pulse}, {"constant", InletKind::constant}, {"ejection_flow", InletKind::ejection_flow}},
