@@ -452,6 +452,12 @@ std::string index_page(const StudyData& study, const StudyFigures& figures, cons
   }
   b += "<h2 id=\"snapshots\">Field snapshots at the Fig. 6 time</h2>\n";
   for (const auto& [name, im] : figures.snapshots) b += figure(im);
+  std::string missing;  // cases whose fields.pvd or some of its files are not in their folder
+  for (const auto& c : study.cases)
+    if (!c.snapshot_note.empty()) missing += (missing.empty() ? "" : ", ") + case_link(c);
+  if (!missing.empty())
+    b += "<div class=\"warn\">Field snapshots missing, so not all shown, for: " + missing +
+         " (each case page says which).</div>\n";
   b += "<h2>Case pages</h2>\n<ul>";
   for (const auto& c : study.cases) b += "<li>" + case_link(c) + " — " + esc(status_name(c)) + "</li>";
   b += "</ul>\n";

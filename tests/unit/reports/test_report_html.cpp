@@ -199,6 +199,14 @@ TEST(ReportHtml, MissingSnapshotsAreANoteOnTheCasePageNotAFailedReport) {
             std::string::npos);
   EXPECT_NE(one_missing.find("<h3>t = "), std::string::npos);  // the other snapshots still shown
   EXPECT_EQ(slurp(dir / "report" / "block_45.html").find("fields.pvd lists"), std::string::npos);
+  // The study page says which cases lack snapshots, and only those.
+  const std::string index = slurp(dir / "report" / "index.html");
+  const auto note = index.find("Field snapshots missing, so not all shown, for: ");
+  ASSERT_NE(note, std::string::npos);
+  const std::string line = index.substr(note, index.find("</div>", note) - note);
+  EXPECT_NE(line.find("block_10.html"), std::string::npos) << line;
+  EXPECT_NE(line.find("block_20.html"), std::string::npos) << line;
+  EXPECT_EQ(line.find("block_45"), std::string::npos) << line;
   fs::remove_all(dir);
 }
 
