@@ -561,14 +561,24 @@ Protocol parse_protocol(const json& protocol, const std::string& default_name) {
       try {
         k.config = detail::resolve_config(e.merged, e.origins, e.defaults_path, e.own_path, e.name);
       } catch (const ProtocolError& error) {
+        const double coarse_h = e.merged["mesh"]["h"].get<double>();
+        const std::string mesh = detail::format_number(fine_h) + " x mesh_ratio " + detail::format_number(ratio) +
+                                 (level == 1 ? "" : "^2");
         // At the cause's path only mesh.h can fail (the companion's own mesh_ratio 1 and levels 2
         // are valid): name the key, its value and the mesh it asked for.
-        if (error.path() != origin) throw;
-        const double coarse_h = e.merged["mesh"]["h"].get<double>();
-        throw ProtocolError(origin, level == 1 ? json(ratio) : json(levels),
-                            "makes the companion run \"" + e.name + "\" use mesh.h = " + detail::format_number(coarse_h) + " (" +
-                                detail::format_number(fine_h) + " x mesh_ratio " + detail::format_number(ratio) + (level == 1 ? "" : "^2") +
-                                "), where mesh.h " + error.reason());
+        if (error.path() == origin)
+          throw ProtocolError(origin, level == 1 ? json(ratio) : json(levels),
+                              "makes the companion run \"" + e.name + "\" use mesh.h = " + detail::format_number(coarse_h) +
+                                  " (" + mesh + "), where mesh.h " + error.reason());
+        // Elsewhere a rule that the case's own mesh met fails on the coarser one: say so.
+        std::string why = error.reason();
+        const std::string tag = " (case \"" + e.name + "\")";
+        if (why.ends_with(tag)) why.erase(why.size() - tag.size());
+        throw ProtocolError(error.path(), error.value(),
+                            why + " (in the companion run \"" + e.name + "\", on mesh.h = " +
+                                detail::format_number(coarse_h) + " = " + mesh + ": refine the case's mesh or lower " +
+                                (level == 1 ? "uncertainty.mesh_ratio" : "uncertainty.mesh_ratio or uncertainty.levels") +
+                                ")");
       }
       k.resolved = to_json(k.config);
       k.companion_of = d.name;

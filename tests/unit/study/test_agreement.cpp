@@ -198,6 +198,18 @@ TEST(ErrorBars, EveryCaseGetsACompanionOnACoarserMeshThatIsNeverRanked) {
   EXPECT_NE(coarse.find("base.uncertainty.mesh_ratio = 4.0: makes the companion run"), std::string::npos) << coarse;
   EXPECT_NE(coarse.find("use mesh.h = 0.4 (0.1 x mesh_ratio 4), where mesh.h must lie in (0, 0.25]"), std::string::npos)
       << coarse;
+  // A rule elsewhere that the case's mesh meets and the companion's does not names the companion's mesh.
+  p["base"]["mesh"]["h"] = 1.0 / 32;
+  p["base"]["uncertainty"]["mesh_ratio"] = 2.0;
+  p["base"]["valve"]["length"] = 0.1;  // at least two cells: 0.0625 on the case's mesh, 0.125 on the companion's
+  const std::string short_leaflet = protocol_error(p, "a leaflet of 0.1 cm on the companion's mesh");
+  EXPECT_NE(short_leaflet.find("base.valve.length = 0.1: must be at least two mesh cells at the hinge"), std::string::npos)
+      << short_leaflet;
+  EXPECT_NE(short_leaflet.find("-coarse\", on mesh.h = 0.0625 = 0.03125 x mesh_ratio 2: refine the case's mesh or lower "
+                               "uncertainty.mesh_ratio)"),
+            std::string::npos)
+      << short_leaflet;
+  EXPECT_EQ(short_leaflet.find("(case \""), std::string::npos) << short_leaflet;  // said once, not twice
 }
 
 TEST(ErrorBars, ALadderOfThreeLevelsAddsACompanionAtTheSquaredRatio) {
