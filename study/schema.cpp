@@ -184,7 +184,8 @@ std::vector<Parameter> build_schema() {
              {"fluid.refactorisation_cost", 15.0, "[0, inf)", "GMRES iterations",
               "what an LU factorisation is worth in GMRES iterations: while the augmented LU serves (the monolithic "
               "solve, the adaptive one at rest) it is refactorised by cost, once the last step's GMRES iterations reach "
-              "the mean cost per step since the factorisation (at most fluid.refactorisation_interval steps on one); 0: "
+              "the mean cost per step since the factorisation (at most fluid.refactorisation_interval steps on one; with "
+              "fluid.refactorise_above_iterations set, either rule refactorises); 0: "
               "the step schedule (15: within the noise of the best measured at h = 1/32 and 1/64, docs/performance.md \"By cost\")"}),
       // inlet
       choice(&C::inlet, &InletConfig::kind,

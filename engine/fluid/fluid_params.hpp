@@ -31,7 +31,8 @@ struct LinearSolverParams {
   // refactorise "by cost" instead of on the step schedule, when the last step's GMRES iterations
   // reach the mean cost per step since the factorisation, counted in GMRES iterations with a
   // factorisation worth this many (docs/performance.md, "By cost"); refactorisation_interval
-  // stays the most steps on one factorisation. 0: the step-index schedule.
+  // stays the most steps on one factorisation, and refactorise_above_iterations, when set, acts
+  // too. The bordered solve's steps keep their rule (schedule or by need). 0: the step schedule.
   double refactorisation_cost = 0;
   double krylov_tolerance = 1e-12;  // on |b - A x| / |b|
   int max_krylov_iterations = 30;

@@ -316,6 +316,7 @@ void ConstrainedSolver::request_refactorisation() {
   factorisation_is_current_ = false;
   last_points_.clear();
   border_is_current_ = false;
+  active_ = AugmentedSolve::monolithic;  // as in a fresh solver, which a restarted run has
   for (auto& last : last_solutions_) last.resize(0);  // a restarted run has none either
 }
 

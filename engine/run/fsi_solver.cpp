@@ -355,12 +355,15 @@ Refactorise FsiSolver::scheduled_refactorisation() const {
   // the factorisation worth F, the mean cost per step is (F + S) / K; once the last step alone
   // costs that much, a further step on the aging LU (whose GMRES count grows with its age) would
   // raise the mean, and a fresh LU starts a cheaper round.
+  // The by-need threshold, when set too, still acts: either rule refactorises.
   if (ls.refactorisation_cost > 0.0 && params_.augmented_solve != AugmentedSolve::bordered &&
       constrained_.active() == AugmentedSolve::monolithic && steps_on_factorisation_ > 0) {
     const bool aged = steps_on_factorisation_ >= ls.refactorisation_interval;
     const bool dearer = static_cast<double>(last_step_iterations_ * steps_on_factorisation_) >=
                         ls.refactorisation_cost + static_cast<double>(iterations_on_factorisation_);
-    return aged || dearer ? Refactorise::always : on_motion ? Refactorise::if_moved : Refactorise::if_needed;
+    const bool needed = params_.augmented_solve != AugmentedSolve::monolithic && ls.refactorise_above_iterations > 0 &&
+                        last_iterations_per_solve_ > ls.refactorise_above_iterations;
+    return aged || dearer || needed ? Refactorise::always : on_motion ? Refactorise::if_moved : Refactorise::if_needed;
   }
   if (params_.augmented_solve != AugmentedSolve::monolithic && ls.refactorise_above_iterations > 0) {
     const bool aged = steps_on_factorisation_ >= ls.refactorisation_interval;
@@ -378,7 +381,10 @@ void FsiSolver::note_solver_use(const ConstrainedSolverCounts& before) {
   const bool factorised = now.factorisations != factorisations_seen_;
   steps_on_factorisation_ = factorised ? 1 : steps_on_factorisation_ + 1;
   factorisations_seen_ = now.factorisations;
-  last_step_iterations_ = now.krylov_iterations - before.krylov_iterations;
+  // A step that factorised starts the cost count at zero: its GMRES iterations (a failed attempt
+  // before a fallback's factorisation, or an implicit step's later iterates) are not charged to
+  // the new factorisation.
+  last_step_iterations_ = factorised ? 0 : now.krylov_iterations - before.krylov_iterations;
   iterations_on_factorisation_ = (factorised ? 0 : iterations_on_factorisation_) + last_step_iterations_;
   const long solves = now.krylov_solves - before.krylov_solves;
   last_iterations_per_solve_ =

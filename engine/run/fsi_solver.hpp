@@ -31,7 +31,8 @@ struct FsiParams {
   AugmentedSolve augmented_solve = AugmentedSolve::monolithic;
   // Monolithic only: factorise the augmented system at the first coupling iteration of every step
   // in which the surface moved (the later iterations, and the steps at rest on a stop, solve by
-  // GMRES on the last factorisation; the fluid's refactorisation steps factorise anyway).
+  // GMRES on the last factorisation; the fluid's refactorisation steps factorise anyway, or with
+  // LinearSolverParams::refactorisation_cost the steps its rule chooses).
   // false: only on the fluid's refactorisation steps — measured slower, the surface moves ~0.1
   // cell per step and a 10-step-old factorisation needs 13.5 GMRES iterations per solve instead
   // of 2 (docs/performance.md).

@@ -171,77 +171,130 @@ TEST(AugmentedSolves, RefactorisationByNeedFollowsTheGmresCountAndKeepsTheMotion
   }
 }
 
-// Refactorisation by cost (LinearSolverParams::refactorisation_cost F, the adaptive solve under a
-// protocol's time defaults: BDF2 and the steady τ, whose GMRES count grows with the LU's age): a
-// step after a monolithic one (the leaflet at rest) factorises exactly when the previous step's
+// Refactorisation by cost (LinearSolverParams::refactorisation_cost F) under a protocol's time
+// defaults (BDF2 and the steady τ, whose GMRES count grows with the LU's age). The adaptive solve:
+// a step after a monolithic one (the leaflet at rest) factorises exactly when the previous step's
 // GMRES iterations times the steps on the factorisation reached F plus the iterations of those
-// steps, or the factorisation served `refactorisation_interval` steps, or the solve switches; a
-// step after a bordered one (moving) keeps the step schedule. The motion is the schedule's (GMRES
-// tolerance 1e-12, as above), and the resting steps take fewer GMRES iterations than on the
-// schedule.
+// steps (a step that factorised counts none), or the factorisation served
+// `refactorisation_interval` steps, or the by-need threshold (when set) acts, or the solve
+// switches; a step after a bordered one (moving) keeps its rule: the step schedule, or by need.
+// Three settings: the default F = 15 over the opening, the rest on the stop and the start of the
+// closing; the interval 3 with an F too large to act (the age decides); F with the threshold 9.
+// The engine's monolithic solve with F: the steps in which the leaflet moved factorise as without
+// it. The motion is the schedule's in every run (GMRES tolerance 1e-12, as above), and the
+// resting steps take fewer GMRES iterations.
 TEST(AugmentedSolves, RefactorisationByCostAtRestFollowsTheMeanCostAndKeepsTheMotion) {
   const Mesh mesh = make_half_channel(coarse_channel());
   struct Step {
     bool factorised, monolithic;
-    long iterations;
+    long iterations, solves;
   };
-  const int interval = 10;
-  const double cost = 15;
-  auto run = [&](double refactorisation_cost, std::vector<double>& theta, std::vector<Step>& steps) {
+  struct Setting {
+    AugmentedSolve solve;
+    double cost;
+    int interval, threshold, steps;
+  };
+  auto run = [&](const Setting& setting, std::vector<double>& theta, std::vector<Step>& steps) {
     ChannelBoundaryOptions bc;
     bc.inlet_pressure = PaperPulse{};
     FluidParams params;
     params.time_scheme = TimeScheme::bdf2;
     params.supg_time_scale = false;
-    params.linear_solver.refactorisation_interval = interval;
-    params.linear_solver.refactorisation_cost = refactorisation_cost;
+    params.linear_solver.refactorisation_interval = setting.interval;
+    params.linear_solver.refactorisation_cost = setting.cost;
+    params.linear_solver.refactorise_above_iterations = setting.threshold;
     FluidSolver fluid(mesh, params, channel_boundaries(bc));
     RigidLeafletParams lp;
     lp.block_deg = 45;
     lp.time_scheme = TimeScheme::bdf2;
     RigidLeaflet leaflet(lp);
     FsiParams fp;
-    fp.augmented_solve = AugmentedSolve::adaptive;
+    fp.augmented_solve = setting.solve;
     fp.scheme = CouplingScheme::geometry_explicit;
     FsiSolver fsi(fluid, leaflet, fp);
-    for (int n = 1; n <= 400; ++n) {
+    for (int n = 1; n <= setting.steps; ++n) {
       const ConstrainedSolverCounts before = fsi.linear_solver_counts();
       fsi.step(n * 1e-3, 1e-3);
       const ConstrainedSolverCounts& after = fsi.linear_solver_counts();
       steps.push_back({after.factorisations > before.factorisations, after.monolithic_prepares > before.monolithic_prepares,
-                       after.krylov_iterations - before.krylov_iterations});
+                       after.krylov_iterations - before.krylov_iterations, after.krylov_solves - before.krylov_solves});
       theta.push_back(leaflet.state().positions[0] * 180.0 / std::numbers::pi);
     }
   };
-  std::vector<double> scheduled, by_cost;
-  std::vector<Step> scheduled_steps, steps;
-  run(0, scheduled, scheduled_steps);
-  run(cost, by_cost, steps);
-  double worst = 0;
-  for (std::size_t i = 0; i < scheduled.size(); ++i) worst = std::max(worst, std::abs(scheduled[i] - by_cost[i]));
-  EXPECT_LT(worst, 1e-7);
-  long age = 0, iterations = 0, for_cost = 0, rest_scheduled = 0, rest_by_cost = 0;
-  for (std::size_t n = 0; n < steps.size(); ++n) {
-    const bool switched = n > 0 && steps[n].monolithic != steps[n - 1].monolithic;
-    bool expected = n == 0 || switched;
-    if (n > 0 && steps[n - 1].monolithic) {
-      const bool dearer = double(steps[n - 1].iterations * age) >= cost + double(iterations);
-      expected = expected || dearer || age >= interval;
-      for_cost += dearer && !switched;
-    } else if (n > 0) {
-      expected = expected || n % interval == 0;  // step n + 1 on the schedule of steps 1, 11, 21, ...
+  const auto worst_gap = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double worst = 0;
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+    return worst;
+  };
+  const auto resting_iterations = [](const std::vector<Step>& steps, const std::vector<double>& theta) {
+    long sum = 0;
+    for (std::size_t n = 2; n < steps.size(); ++n) sum += theta[n] == theta[n - 1] && theta[n - 1] == theta[n - 2] ? steps[n].iterations : 0;
+    return sum;
+  };
+  std::vector<double> scheduled;
+  std::vector<Step> scheduled_steps;
+  run({AugmentedSolve::adaptive, 0, 10, 0, 480}, scheduled, scheduled_steps);
+  for (const Setting& setting : {Setting{AugmentedSolve::adaptive, 15, 10, 0, 480}, Setting{AugmentedSolve::adaptive, 1e6, 3, 0, 300},
+                                 Setting{AugmentedSolve::adaptive, 15, 10, 9, 300}}) {
+    std::vector<double> theta;
+    std::vector<Step> steps;
+    run(setting, theta, steps);
+    const std::string name = "F " + std::to_string(setting.cost) + ", interval " + std::to_string(setting.interval) +
+                             ", threshold " + std::to_string(setting.threshold);
+    EXPECT_LT(worst_gap(scheduled, theta), 1e-7) << name;
+    long age = 0, iterations = 0, for_cost = 0, for_age = 0, for_need = 0, to_motion = 0;
+    for (std::size_t n = 0; n < steps.size(); ++n) {
+      const bool switched = n > 0 && steps[n].monolithic != steps[n - 1].monolithic;
+      bool expected = n == 0 || switched;
+      if (n > 0) {
+        const Step& last = steps[n - 1];
+        const bool aged = age >= setting.interval;
+        const bool needed = setting.threshold > 0 && last.solves > 0 &&
+                            double(last.iterations) / double(last.solves) > setting.threshold;
+        if (last.monolithic) {
+          const bool dearer = double((last.factorised ? 0 : last.iterations) * age) >= setting.cost + double(iterations);
+          expected = expected || dearer || aged || needed;
+          for_cost += dearer && !switched;
+          for_age += aged && !dearer && !needed && !switched;
+        } else if (setting.threshold > 0) {
+          expected = expected || needed || aged;
+        } else {
+          expected = expected || n % setting.interval == 0;  // step n + 1 on the schedule of steps 1, 11, 21, ...
+        }
+        for_need += needed && !switched;
+        to_motion += last.monolithic && !steps[n].monolithic;
+      }
+      EXPECT_EQ(steps[n].factorised, expected) << name << ", step " << n + 1 << ", age " << age << ", iterations " << iterations;
+      age = steps[n].factorised ? 1 : age + 1;
+      iterations = steps[n].factorised ? 0 : iterations + steps[n].iterations;
     }
-    EXPECT_EQ(steps[n].factorised, expected) << "step " << n + 1 << ", age " << age << ", iterations " << iterations;
-    age = steps[n].factorised ? 1 : age + 1;
-    iterations = (steps[n].factorised ? 0 : iterations) + steps[n].iterations;
-    if (steps[n].monolithic) rest_by_cost += steps[n].iterations;
-    if (scheduled_steps[n].monolithic) rest_scheduled += scheduled_steps[n].iterations;
+    const long at_rest = resting_iterations(steps, theta);
+    const long at_rest_scheduled =
+        resting_iterations(std::vector<Step>(scheduled_steps.begin(), scheduled_steps.begin() + setting.steps),
+                           std::vector<double>(scheduled.begin(), scheduled.begin() + setting.steps));
+    std::printf("%s: %ld factorisations for the cost, %ld for the age, %ld by need, %ld returns to motion; GMRES "
+                "iterations at rest %ld (the schedule of 10: %ld over the same steps)\n",
+                name.c_str(), for_cost, for_age, for_need, to_motion, at_rest, at_rest_scheduled);
+    EXPECT_LT(at_rest, at_rest_scheduled) << name;
+    if (setting.cost < 1e3) EXPECT_GT(for_cost, 0) << name << ": the cost never acted";
+    if (setting.cost > 1e3) EXPECT_GT(for_age, 0) << name << ": the age never acted";
+    if (setting.threshold > 0) EXPECT_GT(for_need, 0) << name << ": the threshold never acted";
+    if (setting.steps == 480) EXPECT_GT(to_motion, 0) << name << ": the leaflet never left the stop";
   }
-  std::printf("by cost (F = %g, at most %d steps): %ld factorisations for the cost; GMRES iterations at rest %ld "
-              "against %ld on the schedule\n",
-              cost, interval, for_cost, rest_by_cost, rest_scheduled);
-  EXPECT_GT(for_cost, 0) << "the cost never acted";
-  EXPECT_LT(rest_by_cost, rest_scheduled);
+  // The engine's monolithic solve (factorised for every step in which the leaflet moved).
+  std::vector<double> plain, by_cost;
+  std::vector<Step> plain_steps, cost_steps;
+  run({AugmentedSolve::monolithic, 0, 10, 0, 300}, plain, plain_steps);
+  run({AugmentedSolve::monolithic, 15, 10, 0, 300}, by_cost, cost_steps);
+  EXPECT_LT(worst_gap(plain, by_cost), 1e-7);
+  int moving = 0;
+  for (std::size_t n = 1; n < cost_steps.size(); ++n)
+    if (by_cost[n] != by_cost[n - 1]) {
+      ++moving;
+      EXPECT_EQ(cost_steps[n].factorised, plain_steps[n].factorised) << "monolithic, step " << n + 1;
+    }
+  EXPECT_GT(moving, 100);
+  EXPECT_LT(resting_iterations(cost_steps, by_cost), resting_iterations(plain_steps, plain));
 }
 
 }  // namespace

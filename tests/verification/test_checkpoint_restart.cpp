@@ -112,9 +112,10 @@ class LeafletWatch : public Observer {
     theta_max = std::max(theta_max, step.record.theta);
     if (step.record.contact == static_cast<int>(Contact::block_stop)) ++steps_at_block;
     monolithic_prepares += step.record.work.monolithic_prepares;
+    factorisations += step.record.work.factorisations;
   }
   double theta_min = 1e300, theta_max = -1e300;
-  long steps_at_block = 0, monolithic_prepares = 0;
+  long steps_at_block = 0, monolithic_prepares = 0, factorisations = 0;
 };
 
 // ---------------------------------------------------------------- the valve (paper Test 1)
@@ -171,7 +172,7 @@ struct RunResult {
   RunSummary summary;
   std::vector<double> accumulated;
   double theta_min = 0, theta_max = 0;
-  long steps_at_block = 0, monolithic_prepares = 0;
+  long steps_at_block = 0, monolithic_prepares = 0, factorisations = 0;  // the steps observed
 };
 
 // One run of `input` (fresh, or resumed from its folder's checkpoint), optionally killed.
@@ -192,6 +193,7 @@ RunResult run_case(const CaseInput& input, bool resume, long kill_at) {
   r.theta_max = watch.theta_max;
   r.steps_at_block = watch.steps_at_block;
   r.monolithic_prepares = watch.monolithic_prepares;
+  r.factorisations = watch.factorisations;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
@@ -348,20 +350,28 @@ TEST(CheckpointRestart, ValveRefactorisedByNeedRestartsBitIdentically) {
 
 // Refactorisation by cost (fluid.refactorisation_cost, a protocol's default with the adaptive
 // solve): the steps on the factorisation and their GMRES iterations decide at rest, and both
-// restart from the checkpoint's refresh. Killed on the 45° stop, where the rule acts.
+// restart from the checkpoint's refresh (whose next step factorises, so the counts start afresh
+// in both runs). Killed on the 45° stop, where the rule acts: it factorises more often than the
+// step schedule there.
 TEST(CheckpointRestart, ValveRefactorisedByCostRestartsBitIdenticallyOnTheStop) {
   const test_support::ProtocolTimeDefaults defaults = test_support::protocol_time_defaults();
-  const RunResult full = expect_exact_restart(
-      "valve_by_cost",
-      [&](CaseInput& in) {
-        in.fluid.time_scheme = in.structure->time_scheme = defaults.scheme;
-        in.fluid.supg_time_scale = defaults.supg_time_scale;
-        in.coupling.augmented_solve = AugmentedSolve::adaptive;
-        in.coupling.scheme = CouplingScheme::geometry_explicit;
-        in.fluid.linear_solver.refactorisation_cost = 15;
-      },
-      240, second_kill_step);
+  const auto configure = [&](double cost) {
+    return [&defaults, cost](CaseInput& in) {
+      in.fluid.time_scheme = in.structure->time_scheme = defaults.scheme;
+      in.fluid.supg_time_scale = defaults.supg_time_scale;
+      in.coupling.augmented_solve = AugmentedSolve::adaptive;
+      in.coupling.scheme = CouplingScheme::geometry_explicit;
+      in.fluid.linear_solver.refactorisation_cost = cost;
+    };
+  };
+  const RunResult full = expect_exact_restart("valve_by_cost", configure(15), 240, second_kill_step);
   EXPECT_GT(full.monolithic_prepares, 240 - second_restart_step);  // at rest, where the cost decides
+  Folder scheduled_folder("valve_by_cost_scheduled");
+  CaseInput scheduled = valve_input(scheduled_folder.path(), 240, true);
+  configure(0)(scheduled);
+  const RunResult on_schedule = run_case(scheduled, false, 0);
+  std::printf("by cost: %ld factorisations in 240 steps, on the schedule %ld\n", full.factorisations, on_schedule.factorisations);
+  EXPECT_GT(full.factorisations, on_schedule.factorisations);
 }
 
 // ---------------------------------------------------------------- the tube without valve

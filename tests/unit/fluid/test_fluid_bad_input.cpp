@@ -61,6 +61,10 @@ TEST(FluidBadInput, NonPositiveDensityOrViscosityIsRejectedByName) {
   fluid.linear_solver.refactorise_above_iterations = -1;
   expect_error<InvalidInput>([&] { FluidSolver(mesh, fluid, paper_boundaries()); },
                              {"linear_solver.refactorise_above_iterations", "-1"});
+  fluid = FluidParams{};
+  fluid.linear_solver.refactorisation_cost = -2;
+  expect_error<InvalidInput>([&] { FluidSolver(mesh, fluid, paper_boundaries()); },
+                             {"linear_solver.refactorisation_cost", "-2"});
 }
 
 TEST(FluidBadInput, NonPositiveTimeStepIsRejected) {

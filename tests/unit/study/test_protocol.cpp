@@ -839,6 +839,11 @@ TEST(Resolve, TheAugmentedSolveReachesTheEngine) {
   EXPECT_EQ(study::to_case_input(monolithic, {}).coupling.augmented_solve, engine::AugmentedSolve::monolithic);
   const auto bordered = study::config_from_json({{"coupling", {{"augmented_solve", "bordered"}}}}, "x");
   EXPECT_EQ(study::to_case_input(bordered, {}).coupling.augmented_solve, engine::AugmentedSolve::bordered);
+  // And the refactorisation by cost that goes with it (protocol default 15, the engine's 0).
+  EXPECT_EQ(study::to_case_input(by_default, {}).fluid.linear_solver.refactorisation_cost, 15.0);
+  EXPECT_EQ(engine::LinearSolverParams{}.refactorisation_cost, 0.0);
+  const auto scheduled = study::config_from_json({{"fluid", {{"refactorisation_cost", 0}}}}, "x");
+  EXPECT_EQ(study::to_case_input(scheduled, {}).fluid.linear_solver.refactorisation_cost, 0.0);
 }
 
 // mesh.refine_y_end reaches the mesh: with the band refined by 2, the rows from the axis up to
