@@ -9,6 +9,7 @@
 // Usage: profile_step [n=32] [monolithic|bordered|adaptive|fluid] [implicit|explicit] [first=41] [count=10]
 //                     [euler|bdf2] [cost=0]
 // (cost > 0: the augmented LU refactorised by cost, LinearSolverParams::refactorisation_cost)
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -67,10 +68,19 @@ int main(int argc, char** argv) {
   const double dt = 1e-3;
   std::printf("h = 1/%d (%d vertices), %s, %s, %s, profiled steps %d..%d\n", n, mesh.num_vertices(), solve.c_str(),
               scheme.c_str(), time.c_str(), first, first + count - 1);
+  // The linear solver's work so far: GMRES iterations, GMRES solves, direct solves, factorisations
+  // (the fluid's counts for the tube, the augmented solver's for the valve).
+  const auto work = [&]() -> std::array<long, 4> {
+    if (solve == "fluid") {
+      const SolverCounts& f = fluid.solver_counts();
+      return {f.krylov_iterations, f.krylov_solves, f.direct_solves, f.factorisations};
+    }
+    const ConstrainedSolverCounts& c = fsi.linear_solver_counts();
+    return {c.krylov_iterations, c.krylov_solves, c.direct_solves, c.factorisations};
+  };
   for (int k = 1; k < first + count; ++k) {
     if (k == first) CALLGRIND_START_INSTRUMENTATION;
-    const SolverCounts fluid_before = fluid.solver_counts();
-    const ConstrainedSolverCounts fsi_before = fsi.linear_solver_counts();
+    const std::array<long, 4> before = work();
     const auto start = std::chrono::steady_clock::now();
     int iterations = 1;
     if (solve == "fluid")
@@ -78,18 +88,9 @@ int main(int argc, char** argv) {
     else
       iterations = fsi.step(k * dt, dt).coupling_iterations;
     const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    // The linear solver's work in this step: GMRES iterations / GMRES solves, direct solves,
-    // factorisations (the fluid's counts for the tube, the augmented solver's for the valve).
-    const SolverCounts f = fluid.solver_counts();
-    const ConstrainedSolverCounts c = fsi.linear_solver_counts();
-    const long gmres = solve == "fluid" ? f.krylov_iterations - fluid_before.krylov_iterations
-                                        : c.krylov_iterations - fsi_before.krylov_iterations;
-    const long krylov_solves = solve == "fluid" ? f.krylov_solves - fluid_before.krylov_solves
-                                                : c.krylov_solves - fsi_before.krylov_solves;
-    const long direct = solve == "fluid" ? f.direct_solves - fluid_before.direct_solves
-                                         : c.direct_solves - fsi_before.direct_solves;
-    const long factorisations = solve == "fluid" ? f.factorisations - fluid_before.factorisations
-                                                 : c.factorisations - fsi_before.factorisations;
+    const std::array<long, 4> after = work();
+    const long gmres = after[0] - before[0], krylov_solves = after[1] - before[1], direct = after[2] - before[2],
+               factorisations = after[3] - before[3];
     if (k >= first && solve == "fluid")
       std::printf("step %d: %.1f ms, GMRES %ld in %ld solves, direct %ld, factorisations %ld\n", k, ms, gmres,
                   krylov_solves, direct, factorisations);

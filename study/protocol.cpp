@@ -559,7 +559,8 @@ Protocol parse_protocol(const json& protocol, const std::string& default_name) {
       CaseSpec k;
       k.name = e.name;
       try {
-        k.config = detail::resolve_config(e.merged, e.origins, e.defaults_path, e.own_path, e.name);
+        // No case name for the resolver's own tag: the messages below name the companion run.
+        k.config = detail::resolve_config(e.merged, e.origins, e.defaults_path, e.own_path, "");
       } catch (const ProtocolError& error) {
         const double coarse_h = e.merged["mesh"]["h"].get<double>();
         const std::string mesh = detail::format_number(fine_h) + " x mesh_ratio " + detail::format_number(ratio) +
@@ -571,11 +572,8 @@ Protocol parse_protocol(const json& protocol, const std::string& default_name) {
                               "makes the companion run \"" + e.name + "\" use mesh.h = " + detail::format_number(coarse_h) +
                                   " (" + mesh + "), where mesh.h " + error.reason());
         // Elsewhere a rule that the case's own mesh met fails on the coarser one: say so.
-        std::string why = error.reason();
-        const std::string tag = " (case \"" + e.name + "\")";
-        if (why.ends_with(tag)) why.erase(why.size() - tag.size());
         throw ProtocolError(error.path(), error.value(),
-                            why + " (in the companion run \"" + e.name + "\", on mesh.h = " +
+                            error.reason() + " (in the companion run \"" + e.name + "\", on mesh.h = " +
                                 detail::format_number(coarse_h) + " = " + mesh + ": refine the case's mesh or lower " +
                                 (level == 1 ? "uncertainty.mesh_ratio" : "uncertainty.mesh_ratio or uncertainty.levels") +
                                 ")");

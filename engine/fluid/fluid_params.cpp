@@ -1,6 +1,6 @@
-#include <cmath>
 #include "engine/fluid/fluid_params.hpp"
 
+#include <cmath>
 #include <set>
 
 #include "engine/common/errors.hpp"

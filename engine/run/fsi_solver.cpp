@@ -351,25 +351,21 @@ void FsiSolver::request_refactorisation() {
 Refactorise FsiSolver::scheduled_refactorisation() const {
   const LinearSolverParams& ls = fluid_.params().linear_solver;
   const bool on_motion = params_.augmented_solve == AugmentedSolve::monolithic && params_.refactorise_every_step;
+  const bool aged = steps_on_factorisation_ >= ls.refactorisation_interval;
+  const bool by_need = params_.augmented_solve != AugmentedSolve::monolithic && ls.refactorise_above_iterations > 0;
+  const bool needed = by_need && last_iterations_per_solve_ > ls.refactorise_above_iterations;
   // By cost while the augmented LU serves: with K steps on it, S GMRES iterations in them and
   // the factorisation worth F, the mean cost per step is (F + S) / K; once the last step alone
   // costs that much, a further step on the aging LU (whose GMRES count grows with its age) would
-  // raise the mean, and a fresh LU starts a cheaper round.
-  // The by-need threshold, when set too, still acts: either rule refactorises.
+  // raise the mean, and a fresh LU starts a cheaper round. The by-need threshold, when set too,
+  // still acts: either rule refactorises.
   if (ls.refactorisation_cost > 0.0 && params_.augmented_solve != AugmentedSolve::bordered &&
       constrained_.active() == AugmentedSolve::monolithic && steps_on_factorisation_ > 0) {
-    const bool aged = steps_on_factorisation_ >= ls.refactorisation_interval;
     const bool dearer = static_cast<double>(last_step_iterations_ * steps_on_factorisation_) >=
                         ls.refactorisation_cost + static_cast<double>(iterations_on_factorisation_);
-    const bool needed = params_.augmented_solve != AugmentedSolve::monolithic && ls.refactorise_above_iterations > 0 &&
-                        last_iterations_per_solve_ > ls.refactorise_above_iterations;
     return aged || dearer || needed ? Refactorise::always : on_motion ? Refactorise::if_moved : Refactorise::if_needed;
   }
-  if (params_.augmented_solve != AugmentedSolve::monolithic && ls.refactorise_above_iterations > 0) {
-    const bool aged = steps_on_factorisation_ >= ls.refactorisation_interval;
-    const bool needed = last_iterations_per_solve_ > ls.refactorise_above_iterations;
-    return aged || needed ? Refactorise::always : Refactorise::if_needed;
-  }
+  if (by_need) return aged || needed ? Refactorise::always : Refactorise::if_needed;
   return fluid_.refactorises_at(fluid_.steps_taken() + 1) ? Refactorise::always
          : on_motion                                      ? Refactorise::if_moved
                                                           : Refactorise::if_needed;
