@@ -178,21 +178,24 @@ TEST(AugmentedSolves, RefactorisationByNeedFollowsTheGmresCountAndKeepsTheMotion
 // steps (a step that factorised counts none), or the factorisation served
 // `refactorisation_interval` steps, or the by-need threshold (when set) acts, or the solve
 // switches; a step after a bordered one (moving) keeps its rule: the step schedule, or by need.
-// Three settings: the default F = 15 over the opening, the rest on the stop and the start of the
-// closing; the interval 3 with an F too large to act (the age decides); F with the threshold 9.
+// Four settings: the default F = 15 over the opening, the rest on the stop and the start of the
+// closing; the interval 3 with an F too large to act (the age decides); F with the threshold 9;
+// GMRES capped at 11 iterations, so that a resting step falls back to a factorisation (a
+// fallback factorises in its step, and its failed iterations are not charged to the new LU).
 // The engine's monolithic solve with F: the steps in which the leaflet moved factorise as without
 // it. The motion is the schedule's in every run (GMRES tolerance 1e-12, as above), and the
 // resting steps take fewer GMRES iterations.
 TEST(AugmentedSolves, RefactorisationByCostAtRestFollowsTheMeanCostAndKeepsTheMotion) {
   const Mesh mesh = make_half_channel(coarse_channel());
   struct Step {
-    bool factorised, monolithic;
+    bool factorised, monolithic, fell_back;
     long iterations, solves;
   };
   struct Setting {
     AugmentedSolve solve;
     double cost;
     int interval, threshold, steps;
+    int max_krylov_iterations = 30;
   };
   auto run = [&](const Setting& setting, std::vector<double>& theta, std::vector<Step>& steps) {
     ChannelBoundaryOptions bc;
@@ -203,6 +206,7 @@ TEST(AugmentedSolves, RefactorisationByCostAtRestFollowsTheMeanCostAndKeepsTheMo
     params.linear_solver.refactorisation_interval = setting.interval;
     params.linear_solver.refactorisation_cost = setting.cost;
     params.linear_solver.refactorise_above_iterations = setting.threshold;
+    params.linear_solver.max_krylov_iterations = setting.max_krylov_iterations;
     FluidSolver fluid(mesh, params, channel_boundaries(bc));
     RigidLeafletParams lp;
     lp.block_deg = 45;
@@ -217,7 +221,8 @@ TEST(AugmentedSolves, RefactorisationByCostAtRestFollowsTheMeanCostAndKeepsTheMo
       fsi.step(n * 1e-3, 1e-3);
       const ConstrainedSolverCounts& after = fsi.linear_solver_counts();
       steps.push_back({after.factorisations > before.factorisations, after.monolithic_prepares > before.monolithic_prepares,
-                       after.krylov_iterations - before.krylov_iterations, after.krylov_solves - before.krylov_solves});
+                       after.krylov_fallbacks > before.krylov_fallbacks, after.krylov_iterations - before.krylov_iterations,
+                       after.krylov_solves - before.krylov_solves});
       theta.push_back(leaflet.state().positions[0] * 180.0 / std::numbers::pi);
     }
   };
@@ -234,18 +239,20 @@ TEST(AugmentedSolves, RefactorisationByCostAtRestFollowsTheMeanCostAndKeepsTheMo
   std::vector<double> scheduled;
   std::vector<Step> scheduled_steps;
   run({AugmentedSolve::adaptive, 0, 10, 0, 480}, scheduled, scheduled_steps);
-  for (const Setting& setting : {Setting{AugmentedSolve::adaptive, 15, 10, 0, 480}, Setting{AugmentedSolve::adaptive, 1e6, 3, 0, 300},
-                                 Setting{AugmentedSolve::adaptive, 15, 10, 9, 300}}) {
+  for (const Setting& setting :
+       {Setting{AugmentedSolve::adaptive, 15, 10, 0, 480}, Setting{AugmentedSolve::adaptive, 1e6, 3, 0, 300},
+        Setting{AugmentedSolve::adaptive, 15, 10, 9, 300}, Setting{AugmentedSolve::adaptive, 15, 40, 0, 300, 11}}) {
     std::vector<double> theta;
     std::vector<Step> steps;
     run(setting, theta, steps);
     const std::string name = "F " + std::to_string(setting.cost) + ", interval " + std::to_string(setting.interval) +
-                             ", threshold " + std::to_string(setting.threshold);
+                             ", threshold " + std::to_string(setting.threshold) + ", GMRES at most " +
+                             std::to_string(setting.max_krylov_iterations);
     EXPECT_LT(worst_gap(scheduled, theta), 1e-7) << name;
-    long age = 0, iterations = 0, for_cost = 0, for_age = 0, for_need = 0, to_motion = 0;
+    long age = 0, iterations = 0, for_cost = 0, for_age = 0, for_need = 0, to_motion = 0, factorising_iterations = 0;
     for (std::size_t n = 0; n < steps.size(); ++n) {
       const bool switched = n > 0 && steps[n].monolithic != steps[n - 1].monolithic;
-      bool expected = n == 0 || switched;
+      bool expected = n == 0 || switched || steps[n].fell_back;  // a fallback factorises in the step
       if (n > 0) {
         const Step& last = steps[n - 1];
         const bool aged = age >= setting.interval;
@@ -267,19 +274,23 @@ TEST(AugmentedSolves, RefactorisationByCostAtRestFollowsTheMeanCostAndKeepsTheMo
       EXPECT_EQ(steps[n].factorised, expected) << name << ", step " << n + 1 << ", age " << age << ", iterations " << iterations;
       age = steps[n].factorised ? 1 : age + 1;
       iterations = steps[n].factorised ? 0 : iterations + steps[n].iterations;
+      factorising_iterations += steps[n].factorised && steps[n].monolithic ? steps[n].iterations : 0;
     }
     const long at_rest = resting_iterations(steps, theta);
     const long at_rest_scheduled =
         resting_iterations(std::vector<Step>(scheduled_steps.begin(), scheduled_steps.begin() + setting.steps),
                            std::vector<double>(scheduled.begin(), scheduled.begin() + setting.steps));
     std::printf("%s: %ld factorisations for the cost, %ld for the age, %ld by need, %ld returns to motion; GMRES "
-                "iterations at rest %ld (the schedule of 10: %ld over the same steps)\n",
-                name.c_str(), for_cost, for_age, for_need, to_motion, at_rest, at_rest_scheduled);
+                "iterations at rest %ld (the schedule of 10: %ld over the same steps), %ld in factorising resting steps\n",
+                name.c_str(), for_cost, for_age, for_need, to_motion, at_rest, at_rest_scheduled, factorising_iterations);
     EXPECT_LT(at_rest, at_rest_scheduled) << name;
-    if (setting.cost < 1e3) EXPECT_GT(for_cost, 0) << name << ": the cost never acted";
-    if (setting.cost > 1e3) EXPECT_GT(for_age, 0) << name << ": the age never acted";
-    if (setting.threshold > 0) EXPECT_GT(for_need, 0) << name << ": the threshold never acted";
-    if (setting.steps == 480) EXPECT_GT(to_motion, 0) << name << ": the leaflet never left the stop";
+    if (setting.cost < 1e3) { EXPECT_GT(for_cost, 0) << name << ": the cost never acted"; }
+    if (setting.cost > 1e3) { EXPECT_GT(for_age, 0) << name << ": the age never acted"; }
+    if (setting.threshold > 0) { EXPECT_GT(for_need, 0) << name << ": the threshold never acted"; }
+    if (setting.steps == 480) { EXPECT_GT(to_motion, 0) << name << ": the leaflet never left the stop"; }
+    // With GMRES capped, a resting step's failed attempt falls back to a factorisation: its
+    // iterations are the ones a factorising step must not charge to the new LU.
+    if (setting.max_krylov_iterations < 30) { EXPECT_GT(factorising_iterations, 0) << name << ": no fallback at rest"; }
   }
   // The engine's monolithic solve (factorised for every step in which the leaflet moved).
   std::vector<double> plain, by_cost;
