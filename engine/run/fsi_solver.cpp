@@ -140,6 +140,15 @@ void FsiSolver::step_geometry_explicit(double t_new, double dt, Refactorise refa
     accept(e, t_new);
   };
 
+  if (!structure_.responds_to_load()) {
+    // Prescribed (or fixed) motion: the kinematic state is the step's exact one, whatever the
+    // load, so one solve with the surface at its own velocity (x0 + ω x1 of the split below, in
+    // one right-hand side; the split's second solve halved nothing here).
+    const Eigen::VectorXd x = constrained_.solve_augmented(
+        constrained_.rhs_of(fluid_.rhs(), surface_velocity(kinematics, e.interpolation), &e.enrichment));
+    const StructureLoad load = load_of(e.interpolation, x.tail(m));
+    return finish(x, structure_.trial(load, t_new, dt), load, 0.0);
+  }
   Eigen::VectorXd x0, x1, joint;
   // Moving, with ω^{n+1} = offset + per_moment M(λ): one solve for (u, p, e, λ, ω) together.
   const std::optional<AffineAnswer> answer = params_.joint_velocity_solve && omega_n.size() == 1 && omega_n[0] != 0.0

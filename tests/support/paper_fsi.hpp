@@ -2,6 +2,7 @@
 // The paper's Test 1 (SPEC §1): straight tube [0, 6] x [0, 1], leaflet L = 0.8 hinged at (2, 1),
 // J = 0.51, from θ = 90° at rest, pulse inlet, stops [θ_block, 90°].
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "engine/fluid/pressure_pulse.hpp"
@@ -42,6 +43,8 @@ struct PaperFsiOptions {
   engine::AugmentedSolve augmented_solve = engine::AugmentedSolve::monolithic;
   bool joint_velocity_solve = true;
   engine::PressureStabilisationForm pressure_stabilisation_form = engine::PressureStabilisationForm::full;
+  // Set: the leaflet moves as θ(t) [deg] says (valve.mode prescribed), whatever its load.
+  std::function<double(double t)> prescribed_theta_deg;
 };
 
 // A protocol's time defaults (today BDF2 with the steady τ) on these options.
@@ -71,6 +74,10 @@ inline std::vector<FsiSample> run_paper_fsi(const PaperFsiOptions& o) {
   RigidLeafletParams lp;
   lp.block_deg = o.block_deg;
   lp.time_scheme = o.time_scheme;
+  if (o.prescribed_theta_deg) {
+    lp.mode = MotionMode::prescribed;
+    lp.prescribed_theta_deg = o.prescribed_theta_deg;
+  }
   RigidLeaflet leaflet(lp);
   FsiParams fp;
   fp.scheme = o.scheme;

@@ -132,3 +132,47 @@ TEST(FsiDynamics, SameOnTheGmshMeshRefinedAboutTheLeaflet) {
   o.leaflet_refinement = 2.0;
   expect_opens_to_its_stop_and_closes(test_support::run_paper_fsi(o), false);
 }
+
+// A prescribed motion (valve.mode prescribed; scripts/prescribe_motion.py freezes a free run's):
+// the free run's θ at every step, replayed as a piecewise-linear θ(t) in the protocols' scheme
+// (geometry-explicit, adaptive). The leaflet follows the table to rounding, the energy identity
+// (with the surface's power, now the motion's own) closes every step, and each step takes one
+// augmented solve: the motion does not depend on the load, so the split x0 + ω x1 of a free
+// geometry-explicit step (two solves while it moves) is one right-hand side.
+TEST(FsiDynamics, APrescribedMotionIsFollowedWithOneSolvePerStep) {
+  test_support::PaperFsiOptions o = test_support::with_protocol_time_defaults({});
+  o.scheme = engine::CouplingScheme::geometry_explicit;
+  o.augmented_solve = engine::AugmentedSolve::adaptive;
+  o.t_end = 0.4;  // the opening, the rest on the stop, the start of the closing
+  const std::vector<FsiSample> free_run = test_support::run_paper_fsi(o);
+  std::vector<double> times{0.0}, degrees{90.0};
+  for (const FsiSample& s : free_run) {
+    times.push_back(s.t);
+    degrees.push_back(s.theta_deg);
+  }
+  o.prescribed_theta_deg = [times, degrees](double t) {
+    const auto upper = std::upper_bound(times.begin(), times.end(), t);
+    if (upper == times.begin()) return degrees.front();
+    if (upper == times.end()) return degrees.back();
+    const std::size_t i = static_cast<std::size_t>(upper - times.begin());
+    const double w = (t - times[i - 1]) / (times[i] - times[i - 1]);
+    return (1 - w) * degrees[i - 1] + w * degrees[i];
+  };
+  const std::vector<FsiSample> replay = test_support::run_paper_fsi(o);
+  ASSERT_EQ(replay.size(), free_run.size());
+  double worst = 0, worst_theta = 0;
+  int moving = 0;
+  for (std::size_t i = 0; i < replay.size(); ++i) {
+    worst = std::max(worst, replay[i].residual_ratio);
+    worst_theta = std::max(worst_theta, std::abs(replay[i].theta_deg - free_run[i].theta_deg));
+    const long before = i > 0 ? replay[i - 1].augmented_solves : 0;
+    EXPECT_EQ(replay[i].augmented_solves - before, 1) << "t = " << replay[i].t;
+    EXPECT_EQ(replay[i].iterations, 1);
+    moving += i > 0 && replay[i].theta_deg != replay[i - 1].theta_deg;
+  }
+  std::printf("%d moving steps of %zu; worst |P_num|/P_visc %.2e, θ off the table by %.1e°\n", moving, replay.size(),
+              worst, worst_theta);
+  EXPECT_GT(moving, 100);
+  EXPECT_LT(worst_theta, 1e-9);  // the table is the free run's θ at these very times
+  EXPECT_LT(worst, 1e-8);        // as the free runs above
+}
