@@ -115,6 +115,24 @@ TEST_F(StudyContract, RunsEveryCaseAndPassesTheGuard) {
   EXPECT_EQ(read_json_file(output_ / "protocol.json"), short_pulse_protocol());
 }
 
+// dissipation_total_cycle is the viscous dissipation plus the discretisation's (pressure
+// stabilisation, SUPG, time scheme), the outlet's backflow term left out: the energy_cycle terms
+// of the same cycle, summed (to rounding), and never below the viscous part (each term is >= 0).
+TEST_F(StudyContract, TheTotalDissipationIsTheViscousPlusTheDiscretisationsOwn) {
+  for (const CaseSpec& spec : protocol_.cases) {
+    SCOPED_TRACE(spec.name);
+    const json indices = read_json_file(output_ / spec.name / "indices.json");
+    const json& e = indices.at("energy_cycle");
+    const double viscous = indices.at("quantities").at("dissipation_cycle").at("value").get<double>();
+    const double total = indices.at("quantities").at("dissipation_total_cycle").at("value").get<double>();
+    const double sum = e.at("viscous").get<double>() + e.at("pstab").get<double>() + e.at("supg").get<double>() +
+                       e.at("time").get<double>();
+    EXPECT_NEAR(total, sum, 1e-12 * sum);
+    EXPECT_NEAR(viscous, e.at("viscous").get<double>(), 1e-12 * viscous);
+    EXPECT_GT(total, viscous);
+  }
+}
+
 TEST_F(StudyContract, SummaryCsvHasTheDocumentedColumns) {
   std::vector<std::string> expected{"case", "grade", "status", "runtime_s"};
   for (const contract::QuantityInfo& q : contract::kQuantities) expected.emplace_back(q.key);
