@@ -18,8 +18,8 @@ struct QuantityInfo {
 inline constexpr std::array<QuantityInfo, 28> kQuantities{{
     {"el_true", "dyn/cm^2", "mmHg", "true energy loss (energy flux V → A per ejected volume)", "truth"},
     {"dissipation_cycle", "erg/cm", "", "viscous dissipation over the last cycle, whole domain", "truth"},
-    {"dissipation_total_cycle", "erg/cm", "",
-     "viscous plus the discretisation's dissipation (pressure stabilisation, SUPG, time scheme), last cycle", "truth"},
+    {"dissipation_with_stabilisation_cycle", "erg/cm", "",
+     "viscous plus the stabilisations' dissipation (pressure, SUPG), last cycle, whole domain", "truth"},
     {"tpg_catheter_mean", "dyn/cm^2", "mmHg", "catheter TPG p_V − p_VC, ejection mean", "pressure gradients"},
     {"tpg_catheter_peak", "dyn/cm^2", "mmHg", "catheter TPG p_V − p_VC, ejection peak", "pressure gradients"},
     {"tpg_net_mean", "dyn/cm^2", "mmHg", "net TPG p_V − p_A, ejection mean", "pressure gradients"},

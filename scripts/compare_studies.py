@@ -8,7 +8,7 @@ Usage: scripts/compare_studies.py A/summary.json B/summary.json [quantity ...]""
 import json
 import sys
 
-DEFAULT = ["el_true", "dissipation_cycle", "tpg_catheter_mean", "tpg_net_mean", "tpg_doppler_mean",
+DEFAULT = ["el_true", "dissipation_cycle", "dissipation_with_stabilisation_cycle", "tpg_catheter_mean", "tpg_net_mean", "tpg_doppler_mean",
            "tpg_simplified_mean", "el_garcia", "el_garcia_true_jet", "eoa_doppler", "eoa_gorlin_vc",
            "eoa_gorlin_net", "eoa_true_jet", "elco", "v_vc_peak", "forward_volume", "regurgitant_fraction",
            "tpg_catheter_peak"]

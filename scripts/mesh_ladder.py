@@ -12,7 +12,7 @@ import json
 import math
 import sys
 
-DEFAULT = ["el_true", "dissipation_cycle", "tpg_catheter_mean", "tpg_net_mean", "tpg_doppler_mean",
+DEFAULT = ["el_true", "dissipation_cycle", "dissipation_with_stabilisation_cycle", "tpg_catheter_mean", "tpg_net_mean", "tpg_doppler_mean",
            "el_garcia", "eoa_doppler", "eoa_gorlin_vc", "eoa_gorlin_net", "eoa_true_jet", "elco"]
 
 

@@ -224,13 +224,13 @@ nlohmann::json compute_indices(const CaseConfig& config, const SectionPlan& plan
   std::map<std::string, double> all = values;
   const auto over_cycle = [&](auto member) { return steady ? contract::column(series, member).front() : integral(member); };
   all["dissipation_cycle"] = over_cycle(&S::P_visc);
-  // The fluid interior's whole dissipation in the discrete energy identity: the viscous part plus
-  // what the stabilisations and the time scheme dissipate (not the outlet's backflow term, a
-  // boundary model that does not vanish with h). Both tend to the flow's dissipation as the mesh
-  // is refined; on the default study's meshes dissipation_cycle grows and this falls, their gap
-  // halving with h (measured: docs/validation.md, "The flow alone under a frozen motion").
-  all["dissipation_total_cycle"] =
-      all["dissipation_cycle"] + over_cycle(&S::D_pstab) + over_cycle(&S::D_supg) + over_cycle(&S::D_time);
+  // The viscous part plus what the spatial stabilisations dissipate (pressure, SUPG): both terms
+  // vanish with h, so both quantities tend to the flow's dissipation (not D_time, which vanishes
+  // with dt, nor the outlet's backflow term, a boundary model). On the default study's meshes
+  // dissipation_cycle grows and this mostly falls as h is halved, their gap shrinking about as h
+  // (measured: docs/validation.md, "The flow alone under a frozen motion").
+  all["dissipation_with_stabilisation_cycle"] =
+      all["dissipation_cycle"] + over_cycle(&S::D_pstab) + over_cycle(&S::D_supg);
   const Waveform q_cycle = cycle(&S::Q_valve);
   double forward = 0, total = 0;
   {

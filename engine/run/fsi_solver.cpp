@@ -123,7 +123,6 @@ void FsiSolver::step_geometry_explicit(double t_new, double dt, Refactorise refa
   e.enrichment = enrich(kinematics);
   constrained_.prepare(fluid_, e.interpolation, refactorise, &e.enrichment);
   const int m = 2 * e.interpolation.size();
-  const Eigen::VectorXd step_rhs = constrained_.rhs_of(fluid_.rhs(), Eigen::VectorXd::Zero(m), &e.enrichment);
   const auto unit_motion_rhs = [&] {  // u_Σ of ω = 1, b = 0
     StructureState unit = kinematics;
     unit.velocities = Eigen::VectorXd::Ones(1);
@@ -142,13 +141,14 @@ void FsiSolver::step_geometry_explicit(double t_new, double dt, Refactorise refa
 
   if (!structure_.responds_to_load()) {
     // Prescribed (or fixed) motion: the kinematic state is the step's exact one, whatever the
-    // load, so one solve with the surface at its own velocity (x0 + ω x1 of the split below, in
-    // one right-hand side; the split's second solve halved nothing here).
+    // load, so one solve with the surface at its own velocity: the split below, x0 + ω x1, in one
+    // right-hand side (its second solve is redundant here).
     const Eigen::VectorXd x = constrained_.solve_augmented(
         constrained_.rhs_of(fluid_.rhs(), surface_velocity(kinematics, e.interpolation), &e.enrichment));
     const StructureLoad load = load_of(e.interpolation, x.tail(m));
     return finish(x, structure_.trial(load, t_new, dt), load, 0.0);
   }
+  const Eigen::VectorXd step_rhs = constrained_.rhs_of(fluid_.rhs(), Eigen::VectorXd::Zero(m), &e.enrichment);
   Eigen::VectorXd x0, x1, joint;
   // Moving, with ω^{n+1} = offset + per_moment M(λ): one solve for (u, p, e, λ, ω) together.
   const std::optional<AffineAnswer> answer = params_.joint_velocity_solve && omega_n.size() == 1 && omega_n[0] != 0.0

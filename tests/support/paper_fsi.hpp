@@ -21,6 +21,7 @@ struct FsiSample {
   double viscous;         // P_visc [erg/(s cm)]
   double numerical;       // D_time + D_stab + D_backflow [erg/(s cm)]
   long augmented_solves;  // solves of the augmented system so far (all steps)
+  long fallbacks;         // of them, the GMRES solves that failed and were solved again on fresh factors
 };
 
 struct PaperFsiOptions {
@@ -95,7 +96,8 @@ inline std::vector<FsiSample> run_paper_fsi(const PaperFsiOptions& o) {
     const auto& e = fluid.energy();
     samples.push_back({t, RigidLeaflet::theta_deg(leaflet.state()), leaflet.tip(leaflet.state()).y(), r.load.moment,
                        pulse(t), r.coupling_iterations, std::abs(e.residual()) / e.viscous_dissipation,
-                       e.viscous_dissipation, e.numerical_dissipation(), fsi.linear_solver_counts().krylov_solves + fsi.linear_solver_counts().direct_solves});
+                       e.viscous_dissipation, e.numerical_dissipation(), fsi.linear_solver_counts().krylov_solves + fsi.linear_solver_counts().direct_solves,
+                       fsi.linear_solver_counts().krylov_fallbacks});
   }
   return samples;
 }

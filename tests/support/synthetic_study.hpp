@@ -70,6 +70,7 @@ inline double synthetic_quantity(const std::string& key, double grade) {
   const double s = grade / 45.0;  // 0.22, 0.44, 1
   if (key == "el_true") return 20 + 120 * s * s;
   if (key == "dissipation_cycle") return 300 + 500 * s;
+  if (key == "dissipation_with_stabilisation_cycle") return 400 + 600 * s;
   if (key == "tpg_catheter_mean") return 60 + 200 * s;
   if (key == "tpg_catheter_peak") return 90 + 260 * s;
   if (key == "tpg_net_mean") return 25 + 110 * s;
@@ -101,6 +102,7 @@ inline const std::vector<std::pair<std::string, std::pair<std::string, std::stri
   // key -> (simulation unit, clinical unit)
   static const std::vector<std::pair<std::string, std::pair<std::string, std::string>>> keys{
       {"el_true", {"dyn/cm^2", "mmHg"}},           {"dissipation_cycle", {"erg/cm", ""}},
+      {"dissipation_with_stabilisation_cycle", {"erg/cm", ""}},
       {"tpg_catheter_mean", {"dyn/cm^2", "mmHg"}}, {"tpg_catheter_peak", {"dyn/cm^2", "mmHg"}},
       {"tpg_net_mean", {"dyn/cm^2", "mmHg"}},      {"tpg_net_peak", {"dyn/cm^2", "mmHg"}},
       {"tpg_doppler_mean", {"dyn/cm^2", "mmHg"}},  {"tpg_doppler_peak", {"dyn/cm^2", "mmHg"}},

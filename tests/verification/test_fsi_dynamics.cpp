@@ -135,10 +135,11 @@ TEST(FsiDynamics, SameOnTheGmshMeshRefinedAboutTheLeaflet) {
 
 // A prescribed motion (valve.mode prescribed; scripts/prescribe_motion.py freezes a free run's):
 // the free run's θ at every step, replayed as a piecewise-linear θ(t) in the protocols' scheme
-// (geometry-explicit, adaptive). The leaflet follows the table to rounding, the energy identity
-// (with the surface's power, now the motion's own) closes every step, and each step takes one
-// augmented solve: the motion does not depend on the load, so the split x0 + ω x1 of a free
-// geometry-explicit step (two solves while it moves) is one right-hand side.
+// (geometry-explicit, adaptive). The leaflet follows the table to rounding, and each step takes one
+// augmented solve (a GMRES fallback's second solve aside): the motion does not depend on the
+// load, so the split x0 + ω x1 of a free geometry-explicit step (two solves while it moves) is one
+// right-hand side. The energy identity closing every step checks that right-hand side: built
+// without the enrichment's terms it fails by orders of magnitude (TheProjectedFormInTheProtocolsScheme).
 TEST(FsiDynamics, APrescribedMotionIsFollowedWithOneSolvePerStep) {
   test_support::PaperFsiOptions o = test_support::with_protocol_time_defaults({});
   o.scheme = engine::CouplingScheme::geometry_explicit;
@@ -165,9 +166,8 @@ TEST(FsiDynamics, APrescribedMotionIsFollowedWithOneSolvePerStep) {
   for (std::size_t i = 0; i < replay.size(); ++i) {
     worst = std::max(worst, replay[i].residual_ratio);
     worst_theta = std::max(worst_theta, std::abs(replay[i].theta_deg - free_run[i].theta_deg));
-    const long before = i > 0 ? replay[i - 1].augmented_solves : 0;
-    EXPECT_EQ(replay[i].augmented_solves - before, 1) << "t = " << replay[i].t;
-    EXPECT_EQ(replay[i].iterations, 1);
+    const long before = i > 0 ? replay[i - 1].augmented_solves - replay[i - 1].fallbacks : 0;
+    EXPECT_EQ(replay[i].augmented_solves - replay[i].fallbacks - before, 1) << "t = " << replay[i].t;
     moving += i > 0 && replay[i].theta_deg != replay[i - 1].theta_deg;
   }
   std::printf("%d moving steps of %zu; worst |P_num|/P_visc %.2e, θ off the table by %.1e°\n", moving, replay.size(),

@@ -115,21 +115,38 @@ TEST_F(StudyContract, RunsEveryCaseAndPassesTheGuard) {
   EXPECT_EQ(read_json_file(output_ / "protocol.json"), short_pulse_protocol());
 }
 
-// dissipation_total_cycle is the viscous dissipation plus the discretisation's (pressure
-// stabilisation, SUPG, time scheme), the outlet's backflow term left out: the energy_cycle terms
-// of the same cycle, summed (to rounding), and never below the viscous part (each term is >= 0).
-TEST_F(StudyContract, TheTotalDissipationIsTheViscousPlusTheDiscretisationsOwn) {
+// dissipation_with_stabilisation_cycle is the viscous dissipation plus the pressure
+// stabilisation's and SUPG's: the energy_cycle terms of the same cycle, summed (to rounding). The
+// time scheme's and the outlet's backflow terms stay out: recomputed from the case's files with
+// those two columns of series.csv raised (this short run has them at 0), it does not move, while
+// raising D_pstab moves it by the integral added.
+TEST_F(StudyContract, TheDissipationWithStabilisationIsTheViscousPlusTheStabilisations) {
   for (const CaseSpec& spec : protocol_.cases) {
     SCOPED_TRACE(spec.name);
     const json indices = read_json_file(output_ / spec.name / "indices.json");
     const json& e = indices.at("energy_cycle");
-    const double viscous = indices.at("quantities").at("dissipation_cycle").at("value").get<double>();
-    const double total = indices.at("quantities").at("dissipation_total_cycle").at("value").get<double>();
-    const double sum = e.at("viscous").get<double>() + e.at("pstab").get<double>() + e.at("supg").get<double>() +
-                       e.at("time").get<double>();
-    EXPECT_NEAR(total, sum, 1e-12 * sum);
-    EXPECT_NEAR(viscous, e.at("viscous").get<double>(), 1e-12 * viscous);
-    EXPECT_GT(total, viscous);
+    const auto quantity = [](const json& j, const char* key) { return j.at("quantities").at(key).at("value").get<double>(); };
+    const double with = quantity(indices, "dissipation_with_stabilisation_cycle");
+    const double sum = e.at("viscous").get<double>() + e.at("pstab").get<double>() + e.at("supg").get<double>();
+    EXPECT_NEAR(with, sum, 1e-12 * sum);
+    EXPECT_NEAR(quantity(indices, "dissipation_cycle"), e.at("viscous").get<double>(), 1e-12 * sum);
+    if (spec.config.time.mode == TimeMode::steady) continue;  // its rates, at the one state
+
+    const contract::CsvTable sections = contract::read_csv(output_ / spec.name / "sections.csv");
+    const auto recomputed = [&](std::initializer_list<const char*> raised) {
+      contract::CsvTable series = contract::read_csv(output_ / spec.name / "series.csv");
+      for (const char* name : raised)
+        for (std::size_t c = 0; c < series.names.size(); ++c)
+          if (series.names[c] == name)
+            for (double& v : series.columns[c]) v += 100.0;
+      return compute_indices(spec.config, plan_sections(spec.config), sections, series, spec.config.time.t_end);
+    };
+    const json base = recomputed({});  // the last cycle alone
+    const double once = quantity(base, "dissipation_with_stabilisation_cycle");
+    const double span = base.at("last_cycle").at("end").get<double>() - base.at("last_cycle").at("begin").get<double>();
+    EXPECT_NEAR(quantity(recomputed({"D_time", "D_backflow"}), "dissipation_with_stabilisation_cycle"), once, 1e-12 * once);
+    EXPECT_NEAR(quantity(recomputed({"D_pstab"}), "dissipation_with_stabilisation_cycle"), once + 100.0 * span, 1e-9 * once);
+    EXPECT_NEAR(quantity(recomputed({"D_supg"}), "dissipation_with_stabilisation_cycle"), once + 100.0 * span, 1e-9 * once);
   }
 }
 
