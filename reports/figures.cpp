@@ -453,6 +453,14 @@ std::vector<Image> comparison_bars(const StudyData& study, ImageSink& sink) {
          {"el_garcia_true_jet", "Garcia, true jet area"}, {"tpg_net_mean", "net TPG (mean)"}},
         "True energy loss (el_true) against Garcia's estimate with the Doppler EOA (el_garcia) and with the true "
         "jet area (el_garcia_true_jet), with the mean net gradient for reference.");
+  const std::string eu = unit_text(cases.front()->unit("dissipation_cycle"));
+  chart("dissipation", "Dissipation over the last cycle: viscous, and with the stabilisations",
+        "dissipation [" + eu + "] (half channel)",
+        {{"dissipation_cycle", "viscous"}, {"dissipation_with_stabilisation_cycle", "viscous + stabilisations"}},
+        "The viscous dissipation over the last cycle (dissipation_cycle) and the same plus what the pressure "
+        "stabilisation and SUPG dissipate (dissipation_with_stabilisation_cycle). Both tend to the flow's "
+        "dissipation as the mesh is refined; on the default study's meshes the first grows and the second falls, so "
+        "the flow's lies between the two bars (measured, docs/validation.md \"The flow alone under a frozen motion\").");
   return out;
 }
 
