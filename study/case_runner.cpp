@@ -22,6 +22,7 @@
 #include "study/code_version.hpp"
 #include "study/config_hash.hpp"
 #include "study/json_io.hpp"
+#include "study/reference_file.hpp"
 #include "study/section_plan.hpp"
 #include "study/section_recorder.hpp"
 #include "study/to_engine.hpp"
@@ -162,37 +163,6 @@ long compute(const CaseJob& job, const ProgressSink& progress, bool resume, doub
     runtime = watch.runtime();
     throw;
   }
-}
-
-// reference.json (reference.body_fitted): the case solved body-fitted and the embedded method's
-// gaps to it, (embedded - reference) / |reference|. Half channel, as series.csv.
-void write_reference(const fs::path& folder, const CaseConfig& config, const contract::CsvTable& series) {
-  using S = contract::StepRecord;
-  const engine::bodyfitted::BodyFittedResult r =
-      engine::bodyfitted::solve_body_fitted_fixed_leaflet(to_body_fitted_case(config));
-  const auto last = [&](auto member) { return contract::column(series, member).back(); };
-  const std::vector<std::tuple<std::string, double, double>> rows{
-      {"Q", r.loads.Q, last(&S::Q_in)},          {"P_visc", r.loads.P_visc, last(&S::P_visc)},
-      {"F_x", r.loads.F_x, last(&S::F_x)},       {"F_y", r.loads.F_y, last(&S::F_y)},
-      {"M", r.loads.M, last(&S::moment)}};
-  json reference = json::object(), embedded = json::object(), gap = json::object();
-  const double force = std::hypot(r.loads.F_x, r.loads.F_y);
-  for (const auto& [name, ref, emb] : rows) {
-    reference[name] = ref;
-    embedded[name] = emb;
-    // a component that vanishes (F_y of the 90° leaflet, 1e-7 of |F|) has no relative gap
-    const bool vanishes = (name == "F_x" || name == "F_y") ? std::abs(ref) <= 1e-4 * force : ref == 0;
-    gap[name] = vanishes ? json(nullptr) : json((emb - ref) / std::abs(ref));
-  }
-  write_json_atomically(folder / "reference.json",
-                        json{{"schema_version", 1},
-                             {"method", "body-fitted: Gmsh slit mesh graded to the tip, P2/P1 Taylor-Hood, reaction loads"},
-                             {"h", config.reference.h},
-                             {"vertices", r.vertices},
-                             {"unknowns", r.unknowns},
-                             {"body_fitted", reference},
-                             {"embedded", embedded},
-                             {"gap", gap}});
 }
 
 }  // namespace

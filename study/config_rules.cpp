@@ -190,11 +190,13 @@ bool varies_along_x(const GeometryConfig& g) { return g.sinus || g.aorta_height 
 
 void reference_rules(const Resolver& r, const CaseConfig& c) {
   if (!c.reference.body_fitted) return;
-  if (c.time.mode != TimeMode::steady || c.valve.mode != ValveMode::fixed || c.inlet.kind != InletKind::constant ||
-      varies_along_x(c.geometry))
+  const bool pressure_inlet = c.time.mode == TimeMode::steady ? c.inlet.kind == InletKind::constant
+                                                                : c.inlet.kind != InletKind::ejection_flow;
+  if (c.valve.mode != ValveMode::fixed || !pressure_inlet || varies_along_x(c.geometry))
     r.fail("reference", "body_fitted", true,
-           "the body-fitted reference solves steady fixed-leaflet cases with a constant inlet in the straight channel "
-           "(time.mode steady, valve.mode fixed, inlet.kind constant, no sinus, aorta_height = height)");
+           "the body-fitted reference solves fixed-leaflet cases driven by the inlet pressure in the straight channel "
+           "(valve.mode fixed; inlet.kind constant, or paper_pulse when time.mode is transient; no sinus, "
+           "aorta_height = height)");
 }
 
 void uncertainty_rules(const Resolver& r, const CaseConfig& c) {

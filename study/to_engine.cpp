@@ -182,7 +182,7 @@ engine::CaseInput to_case_input(const CaseConfig& c, const std::filesystem::path
   return in;
 }
 
-engine::bodyfitted::BodyFittedCase to_body_fitted_case(const CaseConfig& c) {
+engine::bodyfitted::BodyFittedCase to_body_fitted_case(const CaseConfig& c, double t_end) {
   engine::bodyfitted::BodyFittedCase b;
   b.mesh.length = c.geometry.length;
   b.mesh.height = c.geometry.height;
@@ -195,6 +195,14 @@ engine::bodyfitted::BodyFittedCase to_body_fitted_case(const CaseConfig& c) {
   b.convection = c.fluid.convection;
   b.inlet_pressure = c.inlet.pressure;
   b.outlet_pressure = c.inlet.outlet_pressure;
+  if (c.time.mode == TimeMode::transient) {
+    b.inlet_pressure_t = inlet_pressure(c.inlet);
+    b.t_end = t_end;
+    b.dt = c.time.dt;
+    b.time_scheme =
+        c.time.integrator == TimeIntegratorKind::bdf2 ? engine::TimeScheme::bdf2 : engine::TimeScheme::euler;
+    b.semi_implicit = true;  // the engine's step: convection advected by the previous velocity
+  }
   return b;  // symmetric form, u_y = 0 on the inlet, outlet backflow term: the engine's channel defaults
 }
 

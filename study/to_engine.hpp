@@ -16,8 +16,10 @@ namespace study {
 // The engine input of a case writing its files into `folder` (empty: none). Throws
 // engine::InvalidInput for a value the engine's components refuse (e.g. the pulse phases).
 engine::CaseInput to_case_input(const CaseConfig& config, const std::filesystem::path& folder);
-// The body-fitted reference of a steady fixed-leaflet case (reference.body_fitted).
-engine::bodyfitted::BodyFittedCase to_body_fitted_case(const CaseConfig& config);
+// The body-fitted reference of a fixed-leaflet case (reference.body_fitted): steady, or transient
+// from rest to t_end (the embedded run's end) at the case's dt and time scheme, the SPEC's
+// semi-implicit step.
+engine::bodyfitted::BodyFittedCase to_body_fitted_case(const CaseConfig& config, double t_end = 0.0);
 
 // The protocol path of an engine parameter name ("valve.fixed_theta_deg" -> "valve.fixed_deg");
 // "" when it has none.

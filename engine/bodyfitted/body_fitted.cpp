@@ -137,21 +137,31 @@ BodyFittedResult solve_body_fitted_fixed_leaflet(const BodyFittedCase& c) {
     }
     res.loads = loads_of(th, u, none, leaflet_nodes, c, 0.0);
   } else {
-    th.problem().inv_dt = 1.0 / c.dt;
     th.problem().convection =
         c.convection ? (c.semi_implicit ? Convection::lagged : Convection::newton) : Convection::none;
     const long steps = std::lround(c.t_end / c.dt);
-    Eigen::VectorXd old = u;
+    Eigen::VectorXd old = u, before_old = u;  // u^n, u^{n-1}
+    Eigen::VectorXd history;                 // what the time term subtracts: u^n, or (4 u^n - u^{n-1})/3
     for (long n = 1; n <= steps; ++n) {
       const double t = n * c.dt;
+      const bool second_order = c.time_scheme == TimeScheme::bdf2 && n >= 2;
+      th.problem().inv_dt = (second_order ? 1.5 : 1.0) / c.dt;
+      if (second_order) {
+        history = (4.0 * old - before_old) / 3.0;
+        th.problem().advecting = 2.0 * old - before_old;
+      } else {
+        history = old;
+        th.problem().advecting.resize(0);
+      }
       set_inlet_pressure(th, p_at(t));
-      const NewtonReport rep = th.solve(u, old, c.newton_max_iterations, c.newton_tolerance);
+      const NewtonReport rep = th.solve(u, history, c.newton_max_iterations, c.newton_tolerance);
       res.newton_iterations = std::max(res.newton_iterations, rep.iterations);
       res.newton_residual = std::max(res.newton_residual, rep.residual);
       double umax = 0;
       for (int i = 0; i < mesh.num_nodes(); ++i) umax = std::max(umax, std::hypot(u[2 * i], u[2 * i + 1]));
       if (!std::isfinite(umax) || umax > 1e4) throw Divergence(t, n, "body-fitted max |u| = " + std::to_string(umax));
-      res.history.push_back(loads_of(th, u, old, leaflet_nodes, c, t));
+      res.history.push_back(loads_of(th, u, history, leaflet_nodes, c, t));
+      before_old = old;
       old = u;
     }
     res.loads = res.history.back();

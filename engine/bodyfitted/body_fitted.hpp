@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/bodyfitted/slit_mesh.hpp"
+#include "engine/common/time_scheme.hpp"
 
 namespace engine::bodyfitted {
 
@@ -26,11 +27,13 @@ struct BodyFittedCase {
   // Steady Navier–Stokes: Newton from Stokes through this many inlet-pressure
   // continuation steps.
   int continuation_steps = 1;
-  // Unsteady (t_end > 0): backward Euler from rest, dt; semi_implicit = the
-  // SPEC's step (convection rho (u^n . grad) u^{n+1}, one linear solve per
+  // Unsteady (t_end > 0): from rest, dt, backward Euler or BDF2 (the engine's schemes: BDF2's
+  // first step is an Euler step, its lagged convection advected by 2 u^n - u^{n-1});
+  // semi_implicit = the SPEC's step (convection rho (w . grad) u^{n+1}, one linear solve per
   // step), else Newton per step.
   double t_end = 0.0;
   double dt = 1e-3;
+  TimeScheme time_scheme = TimeScheme::euler;
   bool semi_implicit = true;
   double newton_tolerance = 1e-10;  // on the free residual, relative to the data's
   int newton_max_iterations = 25;

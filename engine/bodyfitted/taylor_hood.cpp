@@ -132,7 +132,7 @@ Eigen::VectorXd TaylorHood::residual(const Eigen::VectorXd& u, const Eigen::Vect
   if (jac) trip.reserve(static_cast<std::size_t>(mesh_.triangles.size()) * 225);
   const bool newton = pb.convection == Convection::newton;
   const bool convect = pb.convection != Convection::none;
-  const Eigen::VectorXd& wsrc = newton ? u : old;
+  const Eigen::VectorXd& wsrc = newton ? u : (pb.advecting.size() ? pb.advecting : old);
 
   for (int t = 0; t < static_cast<int>(mesh_.triangles.size()); ++t) {
     const Element e = element(mesh_, t);
@@ -245,7 +245,7 @@ Eigen::VectorXd TaylorHood::residual(const Eigen::VectorXd& u, const Eigen::Vect
         for (int a = 0; a < 3; ++a)
           for (int c = 0; c < 2; ++c) {
             uq[c] += n[a] * u[velocity_dof(e.n[a], c)];
-            wv[c] += n[a] * (newton ? u : old)[velocity_dof(e.n[a], c)];
+            wv[c] += n[a] * wsrc[velocity_dof(e.n[a], c)];
           }
         const double wn = wv.dot(nrm);
         if (wn >= 0) continue;

@@ -44,7 +44,10 @@ struct TaylorHoodProblem {
   double rho = 1.0, eta = 0.03;
   bool symmetric = true;  // 2 eta D(u):D(v) (the paper's form) or eta grad u : grad v
   Convection convection = Convection::none;
-  double inv_dt = 0;  // 1/dt of backward Euler; 0: steady
+  double inv_dt = 0;  // the time term rho inv_dt (u - old): 1/dt (backward Euler), 3/(2 dt) (BDF2); 0: steady
+  // The lagged convection's (and the backflow term's) velocity w; empty: `old` (backward Euler's
+  // u^n). BDF2 sets old = (4 u^n - u^{n-1})/3 and this to 2 u^n - u^{n-1}.
+  Eigen::VectorXd advecting;
   Field body_force;   // empty: zero
   std::vector<TagCondition> conditions;
 };

@@ -363,4 +363,35 @@ TEST(BodyFitted, UnsteadyNavierStokesFromRest) {
   EXPECT_NEAR(last[0].M, last[1].M, 0.02 * std::abs(last[1].M));
 }
 
+// The time schemes' orders: a smooth start p_in = 25 (1 - cos(2 pi t / 0.04)) from rest, Navier–Stokes
+// semi-implicit, 20° leaflet, h = 1/8; Q, M at t = 0.04 for dt = 1e-3, 5e-4, 2.5e-4. The ratio of
+// successive differences is 2^p: backward Euler p ~ 1, BDF2 (its first step an Euler step, its
+// convection advected by the extrapolation 2 u^n - u^{n-1}) p ~ 2. Measured: Euler 1.00 (Q, M),
+// BDF2 2.16 (Q), 1.95 (M); at dt = 4e-3 .. 1e-3 BDF2's M order is 1.68, not yet asymptotic.
+// Tolerance: p within 0.3 of the scheme's order.
+TEST(BodyFitted, TheTimeSchemesConvergeAtTheirOrders) {
+  using engine::TimeScheme;
+  for (TimeScheme scheme : {TimeScheme::euler, TimeScheme::bdf2}) {
+    std::vector<double> q, m;
+    for (double dt : {1e-3, 5e-4, 2.5e-4}) {
+      BodyFittedCase c;
+      c.mesh = leaflet_mesh(20.0, 1.0 / 8);
+      c.convection = true;
+      c.inlet_pressure_t = [](double t) { return 25.0 * (1.0 - std::cos(2.0 * std::numbers::pi * t / 0.04)); };
+      c.t_end = 0.04;
+      c.dt = dt;
+      c.time_scheme = scheme;
+      const BodyFittedResult r = solve_body_fitted_fixed_leaflet(c);
+      q.push_back(r.loads.Q);
+      m.push_back(r.loads.M);
+    }
+    const double order = scheme == TimeScheme::euler ? 1.0 : 2.0;
+    const double pq = std::log2((q[0] - q[1]) / (q[1] - q[2])), pm = std::log2((m[0] - m[1]) / (m[1] - m[2]));
+    std::printf("%s: Q %.8f %.8f %.8f (order %.2f), M %.8f %.8f %.8f (order %.2f)\n",
+                scheme == TimeScheme::euler ? "Euler" : "BDF2", q[0], q[1], q[2], pq, m[0], m[1], m[2], pm);
+    EXPECT_NEAR(pq, order, 0.3);
+    EXPECT_NEAR(pm, order, 0.3);
+  }
+}
+
 }  // namespace

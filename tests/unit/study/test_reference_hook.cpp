@@ -1,13 +1,18 @@
 // The study's body-fitted reference hook (reference.body_fitted, issue 10 part 2): the rule that
-// limits it to steady fixed-leaflet cases, the mapping to the engine's BodyFittedCase, and a
-// one-case study writing reference.json with the embedded method's gaps.
+// limits it to fixed-leaflet cases driven by the inlet pressure in the straight channel, the
+// mapping to the engine's BodyFittedCase, and one-case studies writing reference.json with the
+// embedded method's gaps (steady; transient with reference_series.csv and the dissipation interval).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "contract/csv.hpp"
+#include "engine/fluid/pressure_pulse.hpp"
 #include "study/protocol.hpp"
 #include "study/to_engine.hpp"
 
@@ -23,7 +28,7 @@ json fixed_leaflet_protocol() {
   return json::parse(in);
 }
 
-TEST(ReferenceHook, MapsTheCaseAndRefusesUnsteadyOrSinusCases) {
+TEST(ReferenceHook, MapsTheCaseAndRefusesSinusOrFlowDrivenCases) {
   json p = fixed_leaflet_protocol();
   p["base"]["reference"] = {{"body_fitted", true}, {"h", 0.0625}};
   // The paper's method (no pressure jump), whose gap at h = 1/16 validation.md gives; the
@@ -45,6 +50,19 @@ TEST(ReferenceHook, MapsTheCaseAndRefusesUnsteadyOrSinusCases) {
   std::string message;
   try {
     study::parse_protocol(p, "t");
+  } catch (const study::ProtocolError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("reference.body_fitted"), std::string::npos) << message;
+
+  // A transient case driven by a prescribed flow has no pressure for the reference to apply.
+  json flow = fixed_leaflet_protocol();
+  flow["base"]["reference"] = {{"body_fitted", true}};
+  flow["base"]["time"] = {{"mode", "transient"}, {"dt", 0.002}, {"cycles", 1}};
+  flow["base"]["inlet"] = {{"kind", "ejection_flow"}};
+  message.clear();
+  try {
+    study::parse_protocol(flow, "t");
   } catch (const study::ProtocolError& e) {
     message = e.what();
   }
@@ -79,6 +97,86 @@ TEST(ReferenceHook, StudyWritesReferenceJson) {
   EXPECT_NEAR(r["body_fitted"]["Q"].get<double>(), 448.29, 0.01);
   EXPECT_NEAR(r["gap"]["Q"].get<double>(), 0.020, 0.002);
   EXPECT_GT(r["body_fitted"]["M"].get<double>(), 0);
+  fs::remove_all(dir);
+}
+
+// A transient fixed-leaflet case under a (short, weak) paper pulse, two cycles at h = 1/8 both
+// ways: reference_series.csv is the engine's body-fitted solution of that case, built here by hand
+// (the pulse, dt, BDF2, the semi-implicit step: the mapping); reference.json's last-cycle
+// quantities are those series' integrals, the embedded dissipation and its upper end are
+// indices.json's dissipation_cycle and dissipation_with_stabilisation_cycle (two code paths), the
+// gaps their relative differences. Tolerances: 1e-12 relative where the same numbers are summed in
+// another order, 1e-9 for indices.json's own trapezoid over the same rows.
+TEST(ReferenceHook, StudyWritesTheTransientReferenceAndItsSeries) {
+  const fs::path dir = fs::temp_directory_path() / "avs_reference_hook_transient";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  json p = fixed_leaflet_protocol();
+  p["name"] = "reference_hook_transient";
+  p.erase("sweep");
+  p.erase("checks");
+  p["base"]["mesh"]["h"] = 0.125;
+  p["base"]["fluid"] = {{"convection", true}};
+  p["base"]["inlet"] = {{"kind", "paper_pulse"}, {"p0", 50.0}, {"t1", 0.03}, {"t2", 0.04}, {"t3", 0.07}, {"t4", 0.08}};
+  p["base"]["valve"]["fixed_deg"] = 45;
+  p["base"]["time"] = {{"mode", "transient"}, {"dt", 0.002}, {"cycles", 2}};
+  p["base"]["reference"] = {{"body_fitted", true}, {"h", 0.125}};
+  p["cases"] = json::array({{{"name", "fixed45"}, {"grade", 1}}});
+  std::ofstream(dir / "p.json") << p.dump(2);
+  const std::string command = std::string(AVS_STUDY_EXE) + " " + (dir / "p.json").string() + " -o " +
+                              (dir / "out").string() + " -j 1 -q --no-report > " + (dir / "log.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const fs::path folder = dir / "out" / "fixed45";
+  const json r = json::parse(std::ifstream(folder / "reference.json"));
+  const json indices = json::parse(std::ifstream(folder / "indices.json"));
+  EXPECT_EQ(r["mode"], "transient");
+  EXPECT_NEAR(r["last_cycle"]["begin"].get<double>(), 0.08, 1e-12);
+  EXPECT_NEAR(r["last_cycle"]["end"].get<double>(), 0.16, 1e-12);
+
+  // The reference, solved here with the case's data by hand.
+  engine::bodyfitted::BodyFittedCase c;
+  c.mesh.length = 6.0;
+  c.mesh.height = 1.0;
+  c.mesh.hinge_x = 2.0;
+  c.mesh.leaflet_length = 0.8;
+  c.mesh.theta_deg = 45.0;
+  c.mesh.h = 0.125;
+  c.convection = true;
+  c.inlet_pressure_t = engine::PaperPulse{50.0, 0.03, 0.04, 0.07, 0.08};
+  c.t_end = 0.16;
+  c.dt = 0.002;
+  c.time_scheme = engine::TimeScheme::bdf2;
+  c.semi_implicit = true;
+  const auto direct = engine::bodyfitted::solve_body_fitted_fixed_leaflet(c);
+  const contract::CsvTable series = contract::read_csv(folder / "reference_series.csv");
+  ASSERT_EQ(series.rows(), direct.history.size());
+  double q_scale = 0, m_scale = 0;
+  for (const auto& l : direct.history) q_scale = std::max(q_scale, std::abs(l.Q)), m_scale = std::max(m_scale, std::abs(l.M));
+  double dissipation = 0;
+  for (std::size_t k = 0; k < series.rows(); ++k) {
+    // 1e-9 of the largest value: the two processes' LU (BLAS) may sum in another order (measured
+    // up to 6e-13 relative); a wrong pulse, dt or scheme moves them by 1e-3 or more.
+    EXPECT_NEAR(series.column("Q")[k], direct.history[k].Q, 1e-9 * q_scale) << k;
+    EXPECT_NEAR(series.column("M")[k], direct.history[k].M, 1e-9 * m_scale) << k;
+    if (k > 0 && series.column("t")[k] > 0.08 + 1e-9)
+      dissipation += 0.5 * (series.column("t")[k] - series.column("t")[k - 1]) *
+                     (series.column("P_visc")[k] + series.column("P_visc")[k - 1]);
+  }
+  EXPECT_NEAR(r["body_fitted"]["dissipation"].get<double>(), dissipation, 1e-12 * dissipation);
+
+  const double lower = r["dissipation_interval"]["lower"], upper = r["dissipation_interval"]["upper"];
+  EXPECT_NEAR(lower, indices["quantities"]["dissipation_cycle"]["value"].get<double>(), 1e-9 * lower);
+  EXPECT_NEAR(upper, indices["quantities"]["dissipation_with_stabilisation_cycle"]["value"].get<double>(), 1e-9 * upper);
+  EXPECT_DOUBLE_EQ(r["embedded"]["dissipation"].get<double>(), lower);
+  const double truth = r["body_fitted"]["dissipation"];
+  EXPECT_EQ(r["dissipation_interval"]["contains"].get<bool>(), lower <= truth && truth <= upper);
+  for (const char* q : {"Q_max", "forward_volume", "net_volume", "inlet_work", "dissipation", "F_x_mean", "F_x_max",
+                        "M_mean", "M_max"}) {
+    const double ref = r["body_fitted"][q], emb = r["embedded"][q];
+    EXPECT_NEAR(r["gap"][q].get<double>(), (emb - ref) / std::abs(ref), 1e-12) << q;
+  }
+  EXPECT_GT(r["body_fitted"]["forward_volume"].get<double>(), 0);
+  EXPECT_GT(r["body_fitted"]["M_max"].get<double>(), 0);
   fs::remove_all(dir);
 }
 

@@ -1,0 +1,177 @@
+#include "study/reference_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "contract/records.hpp"
+#include "indices/ejection.hpp"
+#include "study/json_io.hpp"
+#include "study/to_engine.hpp"
+
+namespace study {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using engine::bodyfitted::BodyFittedLoads;
+using engine::bodyfitted::BodyFittedResult;
+
+namespace {
+
+constexpr const char* kMethod = "body-fitted: Gmsh slit mesh graded to the tip, P2/P1 Taylor-Hood, reaction loads";
+
+// (embedded - reference) / |reference|; null where the reference vanishes.
+json gap_of(double embedded, double reference) {
+  return reference == 0 ? json(nullptr) : json((embedded - reference) / std::abs(reference));
+}
+
+json head(const CaseConfig& config, const BodyFittedResult& r, const char* mode) {
+  return json{{"schema_version", 1}, {"method", kMethod},    {"mode", mode},
+              {"h", config.reference.h}, {"vertices", r.vertices}, {"unknowns", r.unknowns}};
+}
+
+void write_steady(const fs::path& folder, const CaseConfig& config, const contract::CsvTable& series) {
+  using S = contract::StepRecord;
+  const BodyFittedResult r = engine::bodyfitted::solve_body_fitted_fixed_leaflet(to_body_fitted_case(config));
+  const auto last = [&](auto member) { return contract::column(series, member).back(); };
+  const std::vector<std::tuple<std::string, double, double>> rows{
+      {"Q", r.loads.Q, last(&S::Q_in)},          {"P_visc", r.loads.P_visc, last(&S::P_visc)},
+      {"F_x", r.loads.F_x, last(&S::F_x)},       {"F_y", r.loads.F_y, last(&S::F_y)},
+      {"M", r.loads.M, last(&S::moment)}};
+  json reference = json::object(), embedded = json::object(), gap = json::object();
+  const double force = std::hypot(r.loads.F_x, r.loads.F_y);
+  for (const auto& [name, ref, emb] : rows) {
+    reference[name] = ref;
+    embedded[name] = emb;
+    // a component that vanishes (F_y of the 90° leaflet, 1e-7 of |F|) has no relative gap
+    const bool vanishes = (name == "F_x" || name == "F_y") ? std::abs(ref) <= 1e-4 * force : ref == 0;
+    gap[name] = vanishes ? json(nullptr) : gap_of(emb, ref);
+  }
+  json out = head(config, r, "steady");
+  out["body_fitted"] = reference;
+  out["embedded"] = embedded;
+  out["gap"] = gap;
+  write_json_atomically(folder / "reference.json", out);
+}
+
+// One solution's waveforms over the last cycle [begin, end] (half channel).
+struct CycleWaves {
+  indices::Waveform Q, P_visc, P_in, F_x, M, stabilisation;  // stabilisation: D_pstab + D_supg
+};
+
+template <class Row, class Get>
+indices::Waveform wave(const std::vector<Row>& rows, double begin, double end, Get get) {
+  indices::Waveform w;
+  for (const Row& row : rows) {
+    const double t = row.t;
+    if (t < begin - 1e-9 || t > end + 1e-9) continue;
+    w.t.push_back(t);
+    w.values.push_back(get(row));
+  }
+  return w;
+}
+
+double integral(const indices::Waveform& w) {
+  double sum = 0;
+  for (std::size_t k = 1; k < w.t.size(); ++k) sum += 0.5 * (w.t[k] - w.t[k - 1]) * (w.values[k] + w.values[k - 1]);
+  return sum;
+}
+
+double largest(const indices::Waveform& w) { return *std::max_element(w.values.begin(), w.values.end()); }
+
+// The cycle's quantities compared: volumes, energies [erg/cm], mean and largest loads.
+std::vector<std::pair<std::string, double>> cycle_quantities(const CycleWaves& w) {
+  const double period = w.Q.t.back() - w.Q.t.front();
+  const indices::Ejection forward = indices::find_ejection(w.Q);
+  return {{"Q_max", largest(w.Q)},
+          {"forward_volume", forward.empty() ? 0.0 : indices::ejection_integral(w.Q, forward)},
+          {"net_volume", integral(w.Q)},
+          {"inlet_work", integral(w.P_in)},
+          {"dissipation", integral(w.P_visc)},
+          {"F_x_mean", integral(w.F_x) / period},
+          {"F_x_max", largest(w.F_x)},
+          {"M_mean", integral(w.M) / period},
+          {"M_max", largest(w.M)}};
+}
+
+void write_transient(const fs::path& folder, const CaseConfig& config, const contract::CsvTable& series) {
+  using S = contract::StepRecord;
+  std::vector<contract::StepRecord> steps;
+  {
+    const auto& t = contract::column(series, &S::t);
+    const auto& q = contract::column(series, &S::Q_in);
+    const auto& pv = contract::column(series, &S::P_visc);
+    const auto& pin = contract::column(series, &S::P_in);
+    const auto& fx = contract::column(series, &S::F_x);
+    const auto& m = contract::column(series, &S::moment);
+    const auto& ps = contract::column(series, &S::D_pstab);
+    const auto& su = contract::column(series, &S::D_supg);
+    for (std::size_t k = 0; k < series.rows(); ++k) {
+      contract::StepRecord s;
+      s.t = t[k], s.Q_in = q[k], s.P_visc = pv[k], s.P_in = pin[k], s.F_x = fx[k], s.moment = m[k];
+      s.D_pstab = ps[k], s.D_supg = su[k];
+      steps.push_back(s);
+    }
+  }
+  const double t_end = steps.back().t, begin = t_end - inlet_period(config);
+  const BodyFittedResult r =
+      engine::bodyfitted::solve_body_fitted_fixed_leaflet(to_body_fitted_case(config, t_end));
+
+  contract::CsvWriter csv(folder / "reference_series.csv",
+                          {{"t", "s"}, {"Q", "cm^2/s"}, {"P_visc", "erg/(s cm)"}, {"P_in", "erg/(s cm)"},
+                           {"F_x", "dyn/cm"}, {"F_y", "dyn/cm"}, {"M", "dyn"}});
+  for (const BodyFittedLoads& l : r.history) {
+    const double row[] = {l.t, l.Q, l.P_visc, l.P_in, l.F_x, l.F_y, l.M};
+    csv.append(row);
+  }
+  csv.commit();
+
+  CycleWaves ref, emb;
+  ref.Q = wave(r.history, begin, t_end, [](const BodyFittedLoads& l) { return l.Q; });
+  ref.P_visc = wave(r.history, begin, t_end, [](const BodyFittedLoads& l) { return l.P_visc; });
+  ref.P_in = wave(r.history, begin, t_end, [](const BodyFittedLoads& l) { return l.P_in; });
+  ref.F_x = wave(r.history, begin, t_end, [](const BodyFittedLoads& l) { return l.F_x; });
+  ref.M = wave(r.history, begin, t_end, [](const BodyFittedLoads& l) { return l.M; });
+  emb.Q = wave(steps, begin, t_end, [](const S& s) { return s.Q_in; });
+  emb.P_visc = wave(steps, begin, t_end, [](const S& s) { return s.P_visc; });
+  emb.P_in = wave(steps, begin, t_end, [](const S& s) { return s.P_in; });
+  emb.F_x = wave(steps, begin, t_end, [](const S& s) { return s.F_x; });
+  emb.M = wave(steps, begin, t_end, [](const S& s) { return s.moment; });
+  emb.stabilisation = wave(steps, begin, t_end, [](const S& s) { return s.D_pstab + s.D_supg; });
+
+  json reference = json::object(), embedded = json::object(), gap = json::object();
+  const auto ref_values = cycle_quantities(ref), emb_values = cycle_quantities(emb);
+  for (std::size_t k = 0; k < ref_values.size(); ++k) {
+    const auto& [name, value] = ref_values[k];
+    reference[name] = value;
+    embedded[name] = emb_values[k].second;
+    gap[name] = gap_of(emb_values[k].second, value);
+  }
+  // The embedded method's interval for the flow's dissipation (dissipation_cycle and
+  // dissipation_with_stabilisation_cycle of indices.json, here of the last cycle alone): does the
+  // body-fitted one lie in it?
+  const double lower = embedded["dissipation"], upper = lower + integral(emb.stabilisation);
+  const double truth = reference["dissipation"];
+  json out = head(config, r, "transient");
+  out["last_cycle"] = {{"begin", begin}, {"end", t_end}};
+  out["dt"] = config.time.dt;
+  out["body_fitted"] = reference;
+  out["embedded"] = embedded;
+  out["gap"] = gap;
+  out["dissipation_interval"] = {{"lower", lower}, {"upper", upper}, {"body_fitted", truth},
+                                 {"contains", lower <= truth && truth <= upper}};
+  write_json_atomically(folder / "reference.json", out);
+}
+
+}  // namespace
+
+void write_reference(const fs::path& folder, const CaseConfig& config, const contract::CsvTable& series) {
+  if (config.time.mode == TimeMode::steady)
+    write_steady(folder, config, series);
+  else
+    write_transient(folder, config, series);
+}
+
+}  // namespace study
