@@ -587,6 +587,39 @@ std::vector<Image> case_series(const CaseData& c, ImageSink& sink) {
         {&StepRecord::P_valve, "P_valve"}, {&StepRecord::D_pstab, "D_pstab"}, {&StepRecord::D_time, "D_time"}},
        "Energy rates of the fluid budget (series.csv): input, outflow, viscous dissipation, valve power, pressure "
        "stabilisation and time-discretisation dissipation.");
+  // The body-fitted reference of a transient fixed-leaflet case beside the embedded solution.
+  if (c.reference_series && c.reference_series->rows() > 1) {
+    const CsvTable& ref = *c.reference_series;
+    const auto* visc = column_or_null(c, &StepRecord::P_visc);
+    const auto* pstab = column_or_null(c, &StepRecord::D_pstab);
+    const auto* supg = column_or_null(c, &StepRecord::D_supg);
+    std::vector<double> with_stabilisation;
+    if (visc && pstab && supg)
+      for (std::size_t k = 0; k < visc->size(); ++k) with_stabilisation.push_back((*visc)[k] + (*pstab)[k] + (*supg)[k]);
+    const std::tuple<const char*, const char*, const char*, double StepRecord::*, const char*> against[] = {
+        {"reference_flow", "Inlet flow rate against the body-fitted reference", "Q [cm²/s]", &StepRecord::Q_in, "Q"},
+        {"reference_moment", "Moment about the hinge against the body-fitted reference", "M [dyn]", &StepRecord::moment, "M"},
+        {"reference_dissipation", "Viscous dissipation against the body-fitted reference", "power [erg/(s·cm)]",
+         &StepRecord::P_visc, "P_visc"}};
+    for (const auto& [name, title, ylabel, member, ref_column] : against) {
+      const auto* y = column_or_null(c, member);
+      if (!y || !ref.has(ref_column)) continue;
+      PlotSpec spec;
+      spec.size = {900, 620};
+      spec.title = title;
+      spec.xlabel = "t [s]";
+      spec.ylabel = ylabel;
+      spec.y_zero = true;
+      spec.series.push_back({"embedded", *t, *y, palette(0), line_style(0), Marker::none, 3, {}});
+      if (member == &StepRecord::P_visc && !with_stabilisation.empty())
+        spec.series.push_back({"embedded + D_pstab + D_supg", *t, with_stabilisation, palette(2), line_style(2), Marker::none, 2, {}});
+      spec.series.push_back({"body-fitted (P2/P1)", ref.column("t"), ref.column(ref_column), palette(1), line_style(1),
+                             Marker::none, 3, {}});
+      out.push_back(sink.save(line_plot(spec).image, c.name + "_" + name, title,
+                              std::string(title) + " (series.csv and reference_series.csv, half channel; reference.json "
+                                                   "has the last cycle's gaps)."));
+    }
+  }
   // Section quantities along x at the peak-flow step (sections.csv): the true jet area and the
   // section-mean pressure, with the vena contracta and the V / A sections marked.
   if (c.sections && c.sections->rows() > 0) {

@@ -165,6 +165,8 @@ StudyData load_study(const fs::path& dir) {
       c.axis = contract::read_csv(c.dir / "axis.csv");
       if (fs::exists(c.dir / "sections.csv")) c.sections = contract::read_csv(c.dir / "sections.csv");
       if (fs::exists(c.dir / "profiles.csv")) c.profiles = contract::read_csv(c.dir / "profiles.csv");
+      if (fs::exists(c.dir / "reference_series.csv"))
+        c.reference_series = contract::read_csv(c.dir / "reference_series.csv");
       // The snapshots illustrate; a case folder without them (assembled from other runs, files
       // removed) still has its numbers: the page says what is missing instead of failing the report.
       if (!fs::exists(c.dir / "fields.pvd")) {

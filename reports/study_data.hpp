@@ -44,6 +44,7 @@ struct CaseData {
   Json indices;
   Json status_json, case_json;
   std::optional<CsvTable> series, axis, sections, profiles;
+  std::optional<CsvTable> reference_series;  // reference_series.csv: the body-fitted solution (reference.body_fitted)
   std::vector<PvdEntry> snapshots;  // fields.pvd, the entries whose file exists
   std::string snapshot_note;        // why some or all snapshots are not shown (no fields.pvd, files missing)
   // A quantity value (NaN when missing or null), from summary.json (indices.json fallback).

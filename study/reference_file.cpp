@@ -1,12 +1,14 @@
 #include "study/reference_file.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "contract/records.hpp"
+#include "engine/common/errors.hpp"
 #include "indices/ejection.hpp"
 #include "study/json_io.hpp"
 #include "study/to_engine.hpp"
@@ -56,9 +58,9 @@ void write_steady(const fs::path& folder, const CaseConfig& config, const contra
   write_json_atomically(folder / "reference.json", out);
 }
 
-// One solution's waveforms over the last cycle [begin, end] (half channel).
-struct CycleWaves {
-  indices::Waveform Q, P_visc, P_in, F_x, M, stabilisation;  // stabilisation: D_pstab + D_supg
+// One solution's waveforms over a window [begin, end] (half channel).
+struct Waves {
+  indices::Waveform Q, P_visc, pressure_power, F_x, M, stabilisation;  // pressure_power: p_in Q; stabilisation: D_pstab + D_supg
 };
 
 template <class Row, class Get>
@@ -81,19 +83,62 @@ double integral(const indices::Waveform& w) {
 
 double largest(const indices::Waveform& w) { return *std::max_element(w.values.begin(), w.values.end()); }
 
-// The cycle's quantities compared: volumes, energies [erg/cm], mean and largest loads.
-std::vector<std::pair<std::string, double>> cycle_quantities(const CycleWaves& w) {
-  const double period = w.Q.t.back() - w.Q.t.front();
+// The window's quantities compared: volumes, energies [erg/cm], mean and largest loads. The
+// pressure's work ∫ p_in Q dt leaves out the kinetic energy the flow carries in (series.csv's P_in
+// counts it, the reference's P_in does not).
+std::vector<std::pair<std::string, double>> window_quantities(const Waves& w) {
+  const double span = w.Q.t.back() - w.Q.t.front();
   const indices::Ejection forward = indices::find_ejection(w.Q);
   return {{"Q_max", largest(w.Q)},
           {"forward_volume", forward.empty() ? 0.0 : indices::ejection_integral(w.Q, forward)},
           {"net_volume", integral(w.Q)},
-          {"inlet_work", integral(w.P_in)},
+          {"pressure_work", integral(w.pressure_power)},
           {"dissipation", integral(w.P_visc)},
-          {"F_x_mean", integral(w.F_x) / period},
+          {"F_x_mean", integral(w.F_x) / span},
           {"F_x_max", largest(w.F_x)},
-          {"M_mean", integral(w.M) / period},
+          {"M_mean", integral(w.M) / span},
           {"M_max", largest(w.M)}};
+}
+
+// Both solutions over [begin, end]: their quantities, the gaps, and the embedded interval for the
+// flow's dissipation, [∫ P_visc, ∫ (P_visc + D_pstab + D_supg)] (dissipation_cycle and
+// dissipation_with_stabilisation_cycle of indices.json over the last cycle): does the body-fitted
+// dissipation lie in it?
+json compare_window(const std::vector<BodyFittedLoads>& reference_rows, const std::vector<contract::StepRecord>& steps,
+                    double begin, double end) {
+  using S = contract::StepRecord;
+  Waves ref, emb;
+  ref.Q = wave(reference_rows, begin, end, [](const BodyFittedLoads& l) { return l.Q; });
+  ref.P_visc = wave(reference_rows, begin, end, [](const BodyFittedLoads& l) { return l.P_visc; });
+  ref.pressure_power = wave(reference_rows, begin, end, [](const BodyFittedLoads& l) { return l.P_in; });  // p_in Q
+  ref.F_x = wave(reference_rows, begin, end, [](const BodyFittedLoads& l) { return l.F_x; });
+  ref.M = wave(reference_rows, begin, end, [](const BodyFittedLoads& l) { return l.M; });
+  emb.Q = wave(steps, begin, end, [](const S& s) { return s.Q_in; });
+  emb.P_visc = wave(steps, begin, end, [](const S& s) { return s.P_visc; });
+  emb.pressure_power = wave(steps, begin, end, [](const S& s) { return s.p_in * s.Q_in; });
+  emb.F_x = wave(steps, begin, end, [](const S& s) { return s.F_x; });
+  emb.M = wave(steps, begin, end, [](const S& s) { return s.moment; });
+  emb.stabilisation = wave(steps, begin, end, [](const S& s) { return s.D_pstab + s.D_supg; });
+  if (ref.Q.t.size() < 2 || emb.Q.t.size() < 2)
+    throw std::runtime_error("reference.body_fitted: fewer than two steps in [" + std::to_string(begin) + ", " +
+                             std::to_string(end) + "] s");
+  json reference = json::object(), embedded = json::object(), gap = json::object();
+  const auto ref_values = window_quantities(ref), emb_values = window_quantities(emb);
+  for (std::size_t k = 0; k < ref_values.size(); ++k) {
+    const auto& [name, value] = ref_values[k];
+    reference[name] = value;
+    embedded[name] = emb_values[k].second;
+    gap[name] = gap_of(emb_values[k].second, value);
+  }
+  const double lower = embedded["dissipation"], upper = lower + integral(emb.stabilisation);
+  const double truth = reference["dissipation"];
+  return json{{"begin", begin},
+              {"end", end},
+              {"body_fitted", reference},
+              {"embedded", embedded},
+              {"gap", gap},
+              {"dissipation_interval",
+               {{"lower", lower}, {"upper", upper}, {"body_fitted", truth}, {"contains", lower <= truth && truth <= upper}}}};
 }
 
 void write_transient(const fs::path& folder, const CaseConfig& config, const contract::CsvTable& series) {
@@ -101,23 +146,30 @@ void write_transient(const fs::path& folder, const CaseConfig& config, const con
   std::vector<contract::StepRecord> steps;
   {
     const auto& t = contract::column(series, &S::t);
+    const auto& p = contract::column(series, &S::p_in);
     const auto& q = contract::column(series, &S::Q_in);
     const auto& pv = contract::column(series, &S::P_visc);
-    const auto& pin = contract::column(series, &S::P_in);
     const auto& fx = contract::column(series, &S::F_x);
     const auto& m = contract::column(series, &S::moment);
     const auto& ps = contract::column(series, &S::D_pstab);
     const auto& su = contract::column(series, &S::D_supg);
     for (std::size_t k = 0; k < series.rows(); ++k) {
       contract::StepRecord s;
-      s.t = t[k], s.Q_in = q[k], s.P_visc = pv[k], s.P_in = pin[k], s.F_x = fx[k], s.moment = m[k];
+      s.t = t[k], s.p_in = p[k], s.Q_in = q[k], s.P_visc = pv[k], s.F_x = fx[k], s.moment = m[k];
       s.D_pstab = ps[k], s.D_supg = su[k];
       steps.push_back(s);
     }
   }
   const double t_end = steps.back().t, begin = t_end - inlet_period(config);
-  const BodyFittedResult r =
-      engine::bodyfitted::solve_body_fitted_fixed_leaflet(to_body_fitted_case(config, t_end));
+  BodyFittedResult r;
+  try {
+    r = engine::bodyfitted::solve_body_fitted_fixed_leaflet(to_body_fitted_case(config, t_end));
+  } catch (const engine::Divergence& e) {
+    // Measured: at h = 1/16 under the paper's pulse it grows at the inlet (the traction inlet of
+    // the unstabilised Galerkin form, docs/validation.md); 1/32 runs.
+    throw std::runtime_error("reference.body_fitted: the body-fitted reference diverged (" + std::string(e.what()) +
+                             "): refine reference.h (now " + std::to_string(config.reference.h) + " cm)");
+  }
 
   contract::CsvWriter csv(folder / "reference_series.csv",
                           {{"t", "s"}, {"Q", "cm^2/s"}, {"P_visc", "erg/(s cm)"}, {"P_in", "erg/(s cm)"},
@@ -128,40 +180,14 @@ void write_transient(const fs::path& folder, const CaseConfig& config, const con
   }
   csv.commit();
 
-  CycleWaves ref, emb;
-  ref.Q = wave(r.history, begin, t_end, [](const BodyFittedLoads& l) { return l.Q; });
-  ref.P_visc = wave(r.history, begin, t_end, [](const BodyFittedLoads& l) { return l.P_visc; });
-  ref.P_in = wave(r.history, begin, t_end, [](const BodyFittedLoads& l) { return l.P_in; });
-  ref.F_x = wave(r.history, begin, t_end, [](const BodyFittedLoads& l) { return l.F_x; });
-  ref.M = wave(r.history, begin, t_end, [](const BodyFittedLoads& l) { return l.M; });
-  emb.Q = wave(steps, begin, t_end, [](const S& s) { return s.Q_in; });
-  emb.P_visc = wave(steps, begin, t_end, [](const S& s) { return s.P_visc; });
-  emb.P_in = wave(steps, begin, t_end, [](const S& s) { return s.P_in; });
-  emb.F_x = wave(steps, begin, t_end, [](const S& s) { return s.F_x; });
-  emb.M = wave(steps, begin, t_end, [](const S& s) { return s.moment; });
-  emb.stabilisation = wave(steps, begin, t_end, [](const S& s) { return s.D_pstab + s.D_supg; });
-
-  json reference = json::object(), embedded = json::object(), gap = json::object();
-  const auto ref_values = cycle_quantities(ref), emb_values = cycle_quantities(emb);
-  for (std::size_t k = 0; k < ref_values.size(); ++k) {
-    const auto& [name, value] = ref_values[k];
-    reference[name] = value;
-    embedded[name] = emb_values[k].second;
-    gap[name] = gap_of(emb_values[k].second, value);
-  }
-  // The embedded method's interval for the flow's dissipation (dissipation_cycle and
-  // dissipation_with_stabilisation_cycle of indices.json, here of the last cycle alone): does the
-  // body-fitted one lie in it?
-  const double lower = embedded["dissipation"], upper = lower + integral(emb.stabilisation);
-  const double truth = reference["dissipation"];
   json out = head(config, r, "transient");
-  out["last_cycle"] = {{"begin", begin}, {"end", t_end}};
   out["dt"] = config.time.dt;
-  out["body_fitted"] = reference;
-  out["embedded"] = embedded;
-  out["gap"] = gap;
-  out["dissipation_interval"] = {{"lower", lower}, {"upper", upper}, {"body_fitted", truth},
-                                 {"contains", lower <= truth && truth <= upper}};
+  out["last_cycle"] = compare_window(r.history, steps, begin, t_end);
+  // The pulse's driving phase [cycle start, + t2] (p_in = p0, then its ramp down): measured, the
+  // body-fitted ladder converges there and not once the flow reverses (docs/validation.md, "The
+  // fixed leaflet under the pulse").
+  if (config.inlet.kind == InletKind::paper_pulse)
+    out["forward_phase"] = compare_window(r.history, steps, begin, begin + config.inlet.t2);
   write_json_atomically(folder / "reference.json", out);
 }
 

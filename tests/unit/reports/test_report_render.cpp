@@ -291,7 +291,7 @@ TEST(ReportRender, ReportImagesDecodeWithExpectedSizeAndAreNotBlank) {
     const std::string name = e.path().stem().string();
     const bool half = name.starts_with("fig5_") || name.ends_with("_theta") || name.ends_with("_flow") ||
                       name.ends_with("_power") || name.ends_with("_profiles") ||
-                      name.find("_sections_") != std::string::npos;
+                      name.find("_sections_") != std::string::npos || name.find("_reference_") != std::string::npos;
     if (name.starts_with("truth_") || name == "recovery_vs_area") EXPECT_EQ(img.size(), cv::Size(820, 640)) << name;
     else if (name.find("_snap") != std::string::npos) EXPECT_EQ(img.cols, 1200) << name;
     else if (name.ends_with("_energy")) EXPECT_EQ(img.size(), cv::Size(1000, 760)) << name;
@@ -301,6 +301,42 @@ TEST(ReportRender, ReportImagesDecodeWithExpectedSizeAndAreNotBlank) {
     ++checked;
   }
   EXPECT_EQ(checked, stats.images);
+  fs::remove_all(dir);
+}
+
+// A case with a transient body-fitted reference (reference_series.csv) gets its three plots against
+// the embedded solution (flow, moment, dissipation), drawn and linked from its page; the others none.
+TEST(ReportRender, ATransientReferenceIsPlottedAgainstTheEmbeddedSolution) {
+  const fs::path dir = report_test::fresh_dir("reference");
+  const auto study = test_support::write_synthetic_study(dir);
+  const std::string name = study.cases.front().name;
+  {
+    std::ofstream csv(dir / name / "reference_series.csv");
+    csv << "t [s],Q [cm^2/s],P_visc [erg/(s cm)],P_in [erg/(s cm)],F_x [dyn/cm],F_y [dyn/cm],M [dyn]\n";
+    for (int k = 1; k <= 400; ++k) {
+      const double t = 0.002 * k, s = std::sin(2 * 3.14159265358979 * t / 0.8);
+      csv << t << "," << 10 * s << "," << 300 * s * s << "," << 2000 * s << "," << 50 * s << "," << 20 * s << ","
+          << 80 * s << "\n";
+    }
+  }
+  reports::write_report(dir);
+  int plots = 0;
+  for (const char* plot : {"_reference_flow", "_reference_moment", "_reference_dissipation"}) {
+    const fs::path png = dir / "report" / "img" / (name + plot + ".png");
+    ASSERT_TRUE(fs::exists(png)) << png;
+    const cv::Mat img = cv::imread(png.string(), cv::IMREAD_COLOR);
+    EXPECT_EQ(img.size(), cv::Size(900, 620)) << png;
+    EXPECT_GT(variance(img), 30) << png;
+    ++plots;
+  }
+  EXPECT_EQ(plots, 3);
+  std::ifstream page_file(dir / "report" / (name + ".html"));
+  const std::string page((std::istreambuf_iterator<char>(page_file)), std::istreambuf_iterator<char>());
+  EXPECT_NE(page.find(name + "_reference_moment.png"), std::string::npos);
+  for (const auto& c : study.cases)
+    if (c.name != name) {
+      EXPECT_FALSE(fs::exists(dir / "report" / "img" / (c.name + "_reference_flow.png"))) << c.name;
+    }
   fs::remove_all(dir);
 }
 

@@ -130,8 +130,11 @@ TEST(ReferenceHook, StudyWritesTheTransientReferenceAndItsSeries) {
   const json r = json::parse(std::ifstream(folder / "reference.json"));
   const json indices = json::parse(std::ifstream(folder / "indices.json"));
   EXPECT_EQ(r["mode"], "transient");
-  EXPECT_NEAR(r["last_cycle"]["begin"].get<double>(), 0.08, 1e-12);
-  EXPECT_NEAR(r["last_cycle"]["end"].get<double>(), 0.16, 1e-12);
+  const json& cycle = r["last_cycle"];
+  EXPECT_NEAR(cycle["begin"].get<double>(), 0.08, 1e-12);
+  EXPECT_NEAR(cycle["end"].get<double>(), 0.16, 1e-12);
+  EXPECT_NEAR(r["forward_phase"]["begin"].get<double>(), 0.08, 1e-12);
+  EXPECT_NEAR(r["forward_phase"]["end"].get<double>(), 0.12, 1e-12);  // + t2
 
   // The reference, solved here with the case's data by hand.
   engine::bodyfitted::BodyFittedCase c;
@@ -162,21 +165,27 @@ TEST(ReferenceHook, StudyWritesTheTransientReferenceAndItsSeries) {
       dissipation += 0.5 * (series.column("t")[k] - series.column("t")[k - 1]) *
                      (series.column("P_visc")[k] + series.column("P_visc")[k - 1]);
   }
-  EXPECT_NEAR(r["body_fitted"]["dissipation"].get<double>(), dissipation, 1e-12 * dissipation);
+  EXPECT_NEAR(cycle["body_fitted"]["dissipation"].get<double>(), dissipation, 1e-12 * dissipation);
 
-  const double lower = r["dissipation_interval"]["lower"], upper = r["dissipation_interval"]["upper"];
+  const double lower = cycle["dissipation_interval"]["lower"], upper = cycle["dissipation_interval"]["upper"];
   EXPECT_NEAR(lower, indices["quantities"]["dissipation_cycle"]["value"].get<double>(), 1e-9 * lower);
   EXPECT_NEAR(upper, indices["quantities"]["dissipation_with_stabilisation_cycle"]["value"].get<double>(), 1e-9 * upper);
-  EXPECT_DOUBLE_EQ(r["embedded"]["dissipation"].get<double>(), lower);
-  const double truth = r["body_fitted"]["dissipation"];
-  EXPECT_EQ(r["dissipation_interval"]["contains"].get<bool>(), lower <= truth && truth <= upper);
-  for (const char* q : {"Q_max", "forward_volume", "net_volume", "inlet_work", "dissipation", "F_x_mean", "F_x_max",
-                        "M_mean", "M_max"}) {
-    const double ref = r["body_fitted"][q], emb = r["embedded"][q];
-    EXPECT_NEAR(r["gap"][q].get<double>(), (emb - ref) / std::abs(ref), 1e-12) << q;
-  }
-  EXPECT_GT(r["body_fitted"]["forward_volume"].get<double>(), 0);
-  EXPECT_GT(r["body_fitted"]["M_max"].get<double>(), 0);
+  EXPECT_DOUBLE_EQ(cycle["embedded"]["dissipation"].get<double>(), lower);
+  const double truth = cycle["body_fitted"]["dissipation"];
+  EXPECT_EQ(cycle["dissipation_interval"]["contains"].get<bool>(), lower <= truth && truth <= upper);
+  for (const json* w : {&cycle, &r["forward_phase"]})
+    for (const char* q : {"Q_max", "forward_volume", "net_volume", "pressure_work", "dissipation", "F_x_mean",
+                          "F_x_max", "M_mean", "M_max"}) {
+      const double ref = (*w)["body_fitted"][q], emb = (*w)["embedded"][q];
+      EXPECT_NEAR((*w)["gap"][q].get<double>(), (emb - ref) / std::abs(ref), 1e-12) << q;
+    }
+  // The pressure's work is p0 times the volume while p_in = p0 (the first 0.03 s of the phase)
+  // and the ramp's after: between 0 and p0 times the forward phase's net volume.
+  const json& forward = r["forward_phase"]["body_fitted"];
+  EXPECT_GT(forward["pressure_work"].get<double>(), 0);
+  EXPECT_LE(forward["pressure_work"].get<double>(), 50.0 * forward["net_volume"].get<double>() * (1 + 1e-12));
+  EXPECT_GT(cycle["body_fitted"]["forward_volume"].get<double>(), 0);
+  EXPECT_GT(cycle["body_fitted"]["M_max"].get<double>(), 0);
   fs::remove_all(dir);
 }
 
