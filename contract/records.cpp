@@ -79,11 +79,23 @@ const std::array<Field<P>, 6> kProfiles{{
     {"p", "dyn/cm^2", &P::p, "pressure"},
 }};
 
+using R = ReferenceRecord;
+const std::array<Field<R>, 7> kReference{{
+    {"t", "s", &R::t, "time"},
+    {"Q", "cm^2/s", &R::Q, "flow rate in through the inlet, half channel"},
+    {"P_visc", power, &R::P_visc, "viscous dissipation"},
+    {"P_in", power, &R::P_in, "the inlet pressure's power p_in Q"},
+    {"F_x", "dyn/cm", &R::F_x, "fluid force on the leaflet, x (reaction method)"},
+    {"F_y", "dyn/cm", &R::F_y, "fluid force on the leaflet, y (reaction method)"},
+    {"M", "dyn", &R::M, "fluid moment on the leaflet about the hinge (reaction method)"},
+}};
+
 }  // namespace
 
 std::span<const Field<StepRecord>> series_fields() { return kSeries; }
 std::span<const Field<SectionRecord>> section_fields() { return kSections; }
 std::span<const Field<AxisRecord>> axis_fields() { return kAxis; }
 std::span<const Field<ProfileRecord>> profile_fields() { return kProfiles; }
+std::span<const Field<ReferenceRecord>> reference_fields() { return kReference; }
 
 }  // namespace contract

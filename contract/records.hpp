@@ -4,6 +4,7 @@
 //   SectionRecord  sections.csv  one per section and recorded step (the study's sections)
 //   AxisRecord     axis.csv      one per axis point at the snapshot steps
 //   ProfileRecord  profiles.csv  one per profile point (V, VC, A at peak valve flow)
+//   ReferenceRecord reference_series.csv  one per step of a transient body-fitted reference
 // and their column tables. Units are the engine's CGS (cm, g, s), per unit depth where 2D.
 #include <limits>
 #include <span>
@@ -121,10 +122,15 @@ struct ProfileRecord {
   double x = 0, t = 0, y = 0, ux = 0, uy = 0, p = 0;
 };
 
+struct ReferenceRecord {
+  double t = 0, Q = 0, P_visc = 0, P_in = 0, F_x = 0, F_y = 0, M = 0;
+};
+
 std::span<const Field<StepRecord>> series_fields();
 std::span<const Field<SectionRecord>> section_fields();
 std::span<const Field<AxisRecord>> axis_fields();
 std::span<const Field<ProfileRecord>> profile_fields();
+std::span<const Field<ReferenceRecord>> reference_fields();
 
 // The field table of each record type, for generic code.
 template <class Record> std::span<const Field<Record>> fields_of();
@@ -132,6 +138,7 @@ template <> inline std::span<const Field<StepRecord>> fields_of<StepRecord>() { 
 template <> inline std::span<const Field<SectionRecord>> fields_of<SectionRecord>() { return section_fields(); }
 template <> inline std::span<const Field<AxisRecord>> fields_of<AxisRecord>() { return axis_fields(); }
 template <> inline std::span<const Field<ProfileRecord>> fields_of<ProfileRecord>() { return profile_fields(); }
+template <> inline std::span<const Field<ReferenceRecord>> fields_of<ReferenceRecord>() { return reference_fields(); }
 
 // The column name of a record member: column_of(&StepRecord::P_visc) == "P_visc".
 template <class Record, class T>

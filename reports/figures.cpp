@@ -596,14 +596,17 @@ std::vector<Image> case_series(const CaseData& c, ImageSink& sink) {
     std::vector<double> with_stabilisation;
     if (visc && pstab && supg)
       for (std::size_t k = 0; k < visc->size(); ++k) with_stabilisation.push_back((*visc)[k] + (*pstab)[k] + (*supg)[k]);
-    const std::tuple<const char*, const char*, const char*, double StepRecord::*, const char*> against[] = {
-        {"reference_flow", "Inlet flow rate against the body-fitted reference", "Q [cm²/s]", &StepRecord::Q_in, "Q"},
-        {"reference_moment", "Moment about the hinge against the body-fitted reference", "M [dyn]", &StepRecord::moment, "M"},
+    using contract::ReferenceRecord;
+    const std::tuple<const char*, const char*, const char*, double StepRecord::*, double ReferenceRecord::*> against[] = {
+        {"reference_flow", "Inlet flow rate against the body-fitted reference", "Q [cm²/s]", &StepRecord::Q_in,
+         &ReferenceRecord::Q},
+        {"reference_moment", "Moment about the hinge against the body-fitted reference", "M [dyn]", &StepRecord::moment,
+         &ReferenceRecord::M},
         {"reference_dissipation", "Viscous dissipation against the body-fitted reference", "power [erg/(s·cm)]",
-         &StepRecord::P_visc, "P_visc"}};
-    for (const auto& [name, title, ylabel, member, ref_column] : against) {
+         &StepRecord::P_visc, &ReferenceRecord::P_visc}};
+    for (const auto& [name, title, ylabel, member, ref_member] : against) {
       const auto* y = column_or_null(c, member);
-      if (!y || !ref.has(ref_column)) continue;
+      if (!y) continue;
       PlotSpec spec;
       spec.size = {900, 620};
       spec.title = title;
@@ -613,8 +616,8 @@ std::vector<Image> case_series(const CaseData& c, ImageSink& sink) {
       spec.series.push_back({"embedded", *t, *y, palette(0), line_style(0), Marker::none, 3, {}});
       if (member == &StepRecord::P_visc && !with_stabilisation.empty())
         spec.series.push_back({"embedded + D_pstab + D_supg", *t, with_stabilisation, palette(2), line_style(2), Marker::none, 2, {}});
-      spec.series.push_back({"body-fitted (P2/P1)", ref.column("t"), ref.column(ref_column), palette(1), line_style(1),
-                             Marker::none, 3, {}});
+      spec.series.push_back({"body-fitted (P2/P1)", contract::column(ref, &ReferenceRecord::t),
+                             contract::column(ref, ref_member), palette(1), line_style(1), Marker::none, 3, {}});
       out.push_back(sink.save(line_plot(spec).image, c.name + "_" + name, title,
                               std::string(title) + " (series.csv and reference_series.csv, half channel; reference.json "
                                                    "has the last cycle's gaps)."));

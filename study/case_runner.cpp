@@ -290,7 +290,13 @@ CaseOutcome run_case(const CaseJob& job, const ProgressSink& progress) {
     indices["case"] = job.spec.name;
     indices["grade"] = job.spec.grade ? json(*job.spec.grade) : json(nullptr);
     write_json_atomically(job.folder / "indices.json", indices);
-    if (config.reference.body_fitted) write_reference(job.folder, config, series);
+    if (config.reference.body_fitted) {
+      // The reference's solve counts in the case's runtime (not in the wall-time limit, which the
+      // engine's steps check).
+      const auto start = Clock::now();
+      write_reference(job.folder, config, series);
+      runtime += std::chrono::duration<double>(Clock::now() - start).count();
+    }
     fs::remove(job.folder / "checkpoint.bin");
     outcome.runtime_s = runtime;
     write_json_atomically(job.folder / "status.json",

@@ -190,12 +190,12 @@ bool varies_along_x(const GeometryConfig& g) { return g.sinus || g.aorta_height 
 
 void reference_rules(const Resolver& r, const CaseConfig& c) {
   if (!c.reference.body_fitted) return;
-  const bool pressure_inlet = c.time.mode == TimeMode::steady ? c.inlet.kind == InletKind::constant
-                                                                : c.inlet.kind != InletKind::ejection_flow;
-  if (c.valve.mode != ValveMode::fixed || !pressure_inlet || varies_along_x(c.geometry))
+  const bool steady = c.time.mode == TimeMode::steady;
+  const bool inlet = steady ? c.inlet.kind == InletKind::constant : c.inlet.kind == InletKind::paper_pulse;
+  if (c.valve.mode != ValveMode::fixed || !inlet || varies_along_x(c.geometry))
     r.fail("reference", "body_fitted", true,
            "the body-fitted reference solves fixed-leaflet cases driven by the inlet pressure in the straight channel "
-           "(valve.mode fixed; inlet.kind constant, or paper_pulse when time.mode is transient; no sinus, "
+           "(valve.mode fixed; inlet.kind constant when time.mode is steady, paper_pulse when transient; no sinus, "
            "aorta_height = height)");
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <cmath>
+#include <map>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -124,15 +125,29 @@ json compare_window(const std::vector<BodyFittedLoads>& reference_rows, const st
                              std::to_string(end) + "] s");
   json reference = json::object(), embedded = json::object(), gap = json::object();
   const auto ref_values = window_quantities(ref), emb_values = window_quantities(emb);
+  // A mean over a window can nearly cancel (the net volume, the mean drag and moment over a
+  // cycle): no relative gap below 1e-3 of the quantity's own scale.
+  const auto largest_magnitude = [](const indices::Waveform& w) {
+    double m = 0;
+    for (double v : w.values) m = std::max(m, std::abs(v));
+    return m;
+  };
+  const double forward_volume = ref_values[1].second;
+  const std::map<std::string, double> scale{{"net_volume", forward_volume},
+                                            {"F_x_mean", largest_magnitude(ref.F_x)},
+                                            {"M_mean", largest_magnitude(ref.M)}};
   for (std::size_t k = 0; k < ref_values.size(); ++k) {
     const auto& [name, value] = ref_values[k];
     reference[name] = value;
     embedded[name] = emb_values[k].second;
-    gap[name] = gap_of(emb_values[k].second, value);
+    const auto s = scale.find(name);
+    const bool cancels = s != scale.end() && std::abs(value) < 1e-3 * s->second;
+    gap[name] = cancels ? json(nullptr) : gap_of(emb_values[k].second, value);
   }
   const double lower = embedded["dissipation"], upper = lower + integral(emb.stabilisation);
   const double truth = reference["dissipation"];
-  return json{{"begin", begin},
+  // begin: the window's first step (series.csv has no row at t = 0)
+  return json{{"begin", emb.Q.t.front()},
               {"end", end},
               {"body_fitted", reference},
               {"embedded", embedded},
@@ -171,21 +186,29 @@ void write_transient(const fs::path& folder, const CaseConfig& config, const con
                              "): refine reference.h (now " + std::to_string(config.reference.h) + " cm)");
   }
 
-  contract::CsvWriter csv(folder / "reference_series.csv",
-                          {{"t", "s"}, {"Q", "cm^2/s"}, {"P_visc", "erg/(s cm)"}, {"P_in", "erg/(s cm)"},
-                           {"F_x", "dyn/cm"}, {"F_y", "dyn/cm"}, {"M", "dyn"}});
-  for (const BodyFittedLoads& l : r.history) {
-    const double row[] = {l.t, l.Q, l.P_visc, l.P_in, l.F_x, l.F_y, l.M};
-    csv.append(row);
-  }
+  contract::CsvWriter csv(folder / "reference_series.csv", contract::columns_of<contract::ReferenceRecord>());
+  for (const BodyFittedLoads& l : r.history)
+    csv.append(contract::row_of(contract::ReferenceRecord{l.t, l.Q, l.P_visc, l.P_in, l.F_x, l.F_y, l.M}));
   csv.commit();
 
   json out = head(config, r, "transient");
   out["dt"] = config.time.dt;
+  // Measured under the paper's pulse at p0 = 500 (docs/validation.md, "The fixed leaflet under the
+  // pulse"): at 1/32 the reference's dissipation in the ramp down is 76 % off its finer levels',
+  // at 1/16 it diverges at the inlet; 1/(32 sqrt 2) and 1/64 agree to 1.3e-4 over the forward
+  // phase. A coarser reference is allowed (a weaker pulse may not need it) but flagged.
+  constexpr double kConvergedTransientH = 0.0221;
+  json warnings = json::array();
+  if (config.reference.h > kConvergedTransientH)
+    warnings.push_back("reference.h = " + std::to_string(config.reference.h) +
+                       " cm is coarser than 0.0221 cm (1/(32 sqrt 2)), the coarsest size at which a transient "
+                       "reference was measured converged (the paper's pulse, forward phase)");
+  out["warnings"] = warnings;
   out["last_cycle"] = compare_window(r.history, steps, begin, t_end);
-  // The pulse's driving phase [cycle start, + t2] (p_in = p0, then its ramp down): measured, the
-  // body-fitted ladder converges there and not once the flow reverses (docs/validation.md, "The
-  // fixed leaflet under the pulse").
+  // The pulse's driving phase [cycle start, + t2] (p_in = p0, then its ramp down): measured over
+  // the first cycle from rest, the body-fitted ladder converges there and not once the flow
+  // reverses (docs/validation.md, "The fixed leaflet under the pulse"); in a later cycle the phase
+  // starts from the reversed flow's state, where no convergence was measured.
   if (config.inlet.kind == InletKind::paper_pulse)
     out["forward_phase"] = compare_window(r.history, steps, begin, begin + config.inlet.t2);
   write_json_atomically(folder / "reference.json", out);

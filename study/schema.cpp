@@ -354,9 +354,9 @@ std::vector<Parameter> build_schema() {
       boolean(&C::reference, &ReferenceConfig::body_fitted,
               {"reference.body_fitted", false, "", "",
                "also solve the case body-fitted (slit mesh, P2/P1, reaction loads) and write reference.json with the "
-               "gaps of Q, P_visc, F_x, F_y, M (steady) or of the last cycle's volumes, work, dissipation and loads, "
+               "gaps of Q, P_visc, F_x, F_y, M (steady) or of the last cycle's and the forward phase's volumes, work, dissipation and loads, "
                "with reference_series.csv (transient: from rest, the case's dt and scheme)",
-               "valve.mode fixed, straight channel; steady with inlet.kind constant, or transient with a pressure inlet"}),
+               "valve.mode fixed, straight channel; steady with inlet.kind constant, or transient with paper_pulse"}),
       number(&C::reference, &ReferenceConfig::h,
              {"reference.h", 0.03125, "(0, 0.25]", "cm",
               "body-fitted mesh size along the leaflet (2h far away, graded towards the tip)"}),

@@ -1,6 +1,7 @@
 #include "study/to_engine.hpp"
 
 #include <array>
+#include <stdexcept>
 #include <cmath>
 #include <utility>
 
@@ -196,6 +197,7 @@ engine::bodyfitted::BodyFittedCase to_body_fitted_case(const CaseConfig& c, doub
   b.inlet_pressure = c.inlet.pressure;
   b.outlet_pressure = c.inlet.outlet_pressure;
   if (c.time.mode == TimeMode::transient) {
+    if (!(t_end > 0)) throw std::invalid_argument("to_body_fitted_case: a transient case needs the run's t_end > 0");
     b.inlet_pressure_t = inlet_pressure(c.inlet);
     b.t_end = t_end;
     b.dt = c.time.dt;

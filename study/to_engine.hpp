@@ -19,6 +19,7 @@ engine::CaseInput to_case_input(const CaseConfig& config, const std::filesystem:
 // The body-fitted reference of a fixed-leaflet case (reference.body_fitted): steady, or transient
 // from rest to t_end (the embedded run's end) at the case's dt and time scheme, the SPEC's
 // semi-implicit step.
+// Throws std::invalid_argument for a transient case without t_end > 0.
 engine::bodyfitted::BodyFittedCase to_body_fitted_case(const CaseConfig& config, double t_end = 0.0);
 
 // The protocol path of an engine parameter name ("valve.fixed_theta_deg" -> "valve.fixed_deg");

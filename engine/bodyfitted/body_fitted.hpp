@@ -3,8 +3,8 @@
 // paper's half channel with the leaflet as a slit of a Gmsh mesh graded towards
 // the tip, P2/P1 Taylor–Hood, Newton for Navier–Stokes, loads by the residual
 // (reaction) method. Steady Stokes, steady Navier–Stokes and unsteady
-// Navier–Stokes (backward Euler, the SPEC §2 semi-implicit step or fully
-// implicit) at a fixed angle. The truth the embedded method is held to
+// Navier–Stokes (backward Euler or BDF2, the SPEC §2 semi-implicit step or
+// fully implicit) at a fixed angle. The truth the embedded method is held to
 // (docs/validation.md).
 #include <functional>
 #include <vector>

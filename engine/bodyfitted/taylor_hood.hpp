@@ -9,9 +9,10 @@
 //   a boundary part
 //     is F . e = -R(v_e), v_e = e on that part's velocity nodes (and e_z x (x -
 //     C) for the moment: linear, so exact in P2).
-// Terms (SPEC §1–§2, the engine's conventions): rho/dt (u - u_old) . v, the
-// skew-symmetric (Temam) convection rho (w . grad) u . v + rho/2 (div w) u . v
-// with w = u (Newton) or w = u_old (the SPEC's semi-implicit step), 2 eta
+// Terms (SPEC §1–§2, the engine's conventions): rho inv_dt (u - old) . v (backward
+// Euler, or BDF2 with inv_dt and old rescaled), the skew-symmetric (Temam) convection
+// rho (w . grad) u . v + rho/2 (div w) u . v with w = u (Newton) or the lagged
+// velocity (`advecting`, else old: the SPEC's semi-implicit step), 2 eta
 // D(u):D(v) (or eta grad u : grad v), -(p, div v), -(q, div u), the body force,
 // traction data and the outlet backflow term -rho/2 int min(w . n, 0) u . v.
 #include <Eigen/Core>
@@ -69,7 +70,8 @@ class TaylorHood {
   TaylorHoodProblem& problem() { return problem_; }
 
   // R(U) (all dofs, no condition applied; continuity rows -(q, div u)); `old`
-  // is u^n (used when inv_dt > 0 and as w for lagged convection). With
+  // is what the time term subtracts (u^n, or BDF2's (4 u^n - u^{n-1})/3) and the
+  // lagged convection's w when `advecting` is empty. With
   // `jacobian`, also dR/dU.
   Eigen::VectorXd residual(const Eigen::VectorXd& u, const Eigen::VectorXd& old, LongSparse* jacobian = nullptr) const;
   // Sets the Dirichlet values in u.

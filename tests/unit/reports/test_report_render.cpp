@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "contract/records.hpp"
 #include "engine/io/vtk_writer.hpp"
 #include "engine/mesh/structured_mesher.hpp"
 #include "reports/colormap.hpp"
@@ -311,25 +312,21 @@ TEST(ReportRender, ATransientReferenceIsPlottedAgainstTheEmbeddedSolution) {
   const auto study = test_support::write_synthetic_study(dir);
   const std::string name = study.cases.front().name;
   {
-    std::ofstream csv(dir / name / "reference_series.csv");
-    csv << "t [s],Q [cm^2/s],P_visc [erg/(s cm)],P_in [erg/(s cm)],F_x [dyn/cm],F_y [dyn/cm],M [dyn]\n";
+    contract::CsvWriter csv(dir / name / "reference_series.csv", contract::columns_of<contract::ReferenceRecord>());
     for (int k = 1; k <= 400; ++k) {
       const double t = 0.002 * k, s = std::sin(2 * 3.14159265358979 * t / 0.8);
-      csv << t << "," << 10 * s << "," << 300 * s * s << "," << 2000 * s << "," << 50 * s << "," << 20 * s << ","
-          << 80 * s << "\n";
+      csv.append(contract::row_of(contract::ReferenceRecord{t, 10 * s, 300 * s * s, 2000 * s, 50 * s, 20 * s, 80 * s}));
     }
+    csv.commit();
   }
   reports::write_report(dir);
-  int plots = 0;
   for (const char* plot : {"_reference_flow", "_reference_moment", "_reference_dissipation"}) {
     const fs::path png = dir / "report" / "img" / (name + plot + ".png");
     ASSERT_TRUE(fs::exists(png)) << png;
     const cv::Mat img = cv::imread(png.string(), cv::IMREAD_COLOR);
     EXPECT_EQ(img.size(), cv::Size(900, 620)) << png;
     EXPECT_GT(variance(img), 30) << png;
-    ++plots;
   }
-  EXPECT_EQ(plots, 3);
   std::ifstream page_file(dir / "report" / (name + ".html"));
   const std::string page((std::istreambuf_iterator<char>(page_file)), std::istreambuf_iterator<char>());
   EXPECT_NE(page.find(name + "_reference_moment.png"), std::string::npos);

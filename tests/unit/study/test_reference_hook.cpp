@@ -12,6 +12,7 @@
 #include <string>
 
 #include "contract/csv.hpp"
+#include "contract/records.hpp"
 #include "engine/fluid/pressure_pulse.hpp"
 #include "study/protocol.hpp"
 #include "study/to_engine.hpp"
@@ -55,18 +56,36 @@ TEST(ReferenceHook, MapsTheCaseAndRefusesSinusOrFlowDrivenCases) {
   }
   EXPECT_NE(message.find("reference.body_fitted"), std::string::npos) << message;
 
-  // A transient case driven by a prescribed flow has no pressure for the reference to apply.
-  json flow = fixed_leaflet_protocol();
-  flow["base"]["reference"] = {{"body_fitted", true}};
-  flow["base"]["time"] = {{"mode", "transient"}, {"dt", 0.002}, {"cycles", 1}};
-  flow["base"]["inlet"] = {{"kind", "ejection_flow"}};
-  message.clear();
-  try {
-    study::parse_protocol(flow, "t");
-  } catch (const study::ProtocolError& e) {
-    message = e.what();
+  // A transient case driven by a prescribed flow has no pressure for the reference to apply; a
+  // transient constant inlet has no cycle to compare (its "cycle" would be the whole start).
+  for (const json& inlet : {json{{"kind", "ejection_flow"}}, json{{"kind", "constant"}, {"pressure", 500.0}}}) {
+    json transient = fixed_leaflet_protocol();
+    transient["base"]["reference"] = {{"body_fitted", true}};
+    transient["base"]["time"] = {{"mode", "transient"}, {"dt", 0.002}, {"cycles", 1}, {"t_end", 0.8}};
+    transient["base"]["inlet"] = inlet;
+    message.clear();
+    try {
+      study::parse_protocol(transient, "t");
+    } catch (const study::ProtocolError& e) {
+      message = e.what();
+    }
+    EXPECT_NE(message.find("reference.body_fitted"), std::string::npos) << inlet.dump() << ": " << message;
   }
-  EXPECT_NE(message.find("reference.body_fitted"), std::string::npos) << message;
+  // The pulse is served, and mapped with the run's end; without it the mapping refuses.
+  json pulse = fixed_leaflet_protocol();
+  pulse["base"]["reference"] = {{"body_fitted", true}};
+  pulse["base"]["fluid"] = {{"convection", true}};
+  pulse["base"]["time"] = {{"mode", "transient"}, {"dt", 0.002}, {"cycles", 1}, {"integrator", "euler"}};
+  pulse["base"]["inlet"] = {{"kind", "paper_pulse"}};
+  const study::Protocol transient = study::parse_protocol(pulse, "t");
+  const auto bt = study::to_body_fitted_case(transient.cases[0].config, 0.8);
+  EXPECT_DOUBLE_EQ(bt.t_end, 0.8);
+  EXPECT_DOUBLE_EQ(bt.dt, 0.002);
+  EXPECT_EQ(bt.time_scheme, engine::TimeScheme::euler);
+  EXPECT_TRUE(bt.semi_implicit);
+  EXPECT_DOUBLE_EQ(bt.inlet_pressure_t(0.1), 500.0);
+  EXPECT_DOUBLE_EQ(bt.inlet_pressure_t(0.5), -500.0);
+  EXPECT_THROW(study::to_body_fitted_case(transient.cases[0].config), std::invalid_argument);
 }
 
 TEST(ReferenceHook, StudyWritesReferenceJson) {
@@ -151,6 +170,7 @@ TEST(ReferenceHook, StudyWritesTheTransientReferenceAndItsSeries) {
   c.time_scheme = engine::TimeScheme::bdf2;
   c.semi_implicit = true;
   const auto direct = engine::bodyfitted::solve_body_fitted_fixed_leaflet(c);
+  using R = contract::ReferenceRecord;
   const contract::CsvTable series = contract::read_csv(folder / "reference_series.csv");
   ASSERT_EQ(series.rows(), direct.history.size());
   double q_scale = 0, m_scale = 0;
@@ -159,11 +179,11 @@ TEST(ReferenceHook, StudyWritesTheTransientReferenceAndItsSeries) {
   for (std::size_t k = 0; k < series.rows(); ++k) {
     // 1e-9 of the largest value: the two processes' LU (BLAS) may sum in another order (measured
     // up to 6e-13 relative); a wrong pulse, dt or scheme moves them by 1e-3 or more.
-    EXPECT_NEAR(series.column("Q")[k], direct.history[k].Q, 1e-9 * q_scale) << k;
-    EXPECT_NEAR(series.column("M")[k], direct.history[k].M, 1e-9 * m_scale) << k;
-    if (k > 0 && series.column("t")[k] > 0.08 + 1e-9)
-      dissipation += 0.5 * (series.column("t")[k] - series.column("t")[k - 1]) *
-                     (series.column("P_visc")[k] + series.column("P_visc")[k - 1]);
+    EXPECT_NEAR(contract::column(series, &R::Q)[k], direct.history[k].Q, 1e-9 * q_scale) << k;
+    EXPECT_NEAR(contract::column(series, &R::M)[k], direct.history[k].M, 1e-9 * m_scale) << k;
+    if (k > 0 && contract::column(series, &R::t)[k] > 0.08 + 1e-9)
+      dissipation += 0.5 * (contract::column(series, &R::t)[k] - contract::column(series, &R::t)[k - 1]) *
+                     (contract::column(series, &R::P_visc)[k] + contract::column(series, &R::P_visc)[k - 1]);
   }
   EXPECT_NEAR(cycle["body_fitted"]["dissipation"].get<double>(), dissipation, 1e-12 * dissipation);
 
@@ -173,6 +193,19 @@ TEST(ReferenceHook, StudyWritesTheTransientReferenceAndItsSeries) {
   EXPECT_DOUBLE_EQ(cycle["embedded"]["dissipation"].get<double>(), lower);
   const double truth = cycle["body_fitted"]["dissipation"];
   EXPECT_EQ(cycle["dissipation_interval"]["contains"].get<bool>(), lower <= truth && truth <= upper);
+  // The pressure's work on the embedded side is ∫ p_in Q_in from series.csv (not its P_in, which
+  // counts the kinetic energy carried in).
+  {
+    const contract::CsvTable embedded = contract::read_csv(folder / "series.csv");
+    using S = contract::StepRecord;
+    const auto &t = contract::column(embedded, &S::t), &pin = contract::column(embedded, &S::p_in),
+               &qin = contract::column(embedded, &S::Q_in);
+    double work = 0;
+    for (std::size_t k = 1; k < t.size(); ++k)
+      if (t[k - 1] >= 0.08 - 1e-9) work += 0.5 * (t[k] - t[k - 1]) * (pin[k] * qin[k] + pin[k - 1] * qin[k - 1]);
+    EXPECT_NEAR(cycle["embedded"]["pressure_work"].get<double>(), work, 1e-12 * std::abs(work) + 1e-12);
+  }
+  EXPECT_EQ(r["warnings"].size(), 1u);  // reference.h = 1/8: coarser than any measured converged
   for (const json* w : {&cycle, &r["forward_phase"]})
     for (const char* q : {"Q_max", "forward_volume", "net_volume", "pressure_work", "dissipation", "F_x_mean",
                           "F_x_max", "M_mean", "M_max"}) {
