@@ -13,6 +13,9 @@ targets=()
 for f in tests/unit/*/test_*.cpp; do
   name="$(basename "$f" .cpp)"
   [ "$name" = test_report_browser ] && continue
+  # Long tests (convergence ladders, hours at ASan speed) belong in tests/verification; skip one
+  # placed here by mistake rather than stall CI.
+  case "$name" in *_long) continue ;; esac
   # The body-fitted reference: Gmsh's library is not instrumented, and its P2/P1 solves take
   # minutes at ASan speed; scripts/test.sh runs both unsanitized.
   [ "$name" = test_bodyfitted ] && continue
