@@ -19,6 +19,7 @@
 #include "study/json_io.hpp"
 #include "study/section_recorder.hpp"
 #include "study/section_waves.hpp"
+#include "study/series_wave.hpp"
 #include "study/to_engine.hpp"
 
 namespace study {
@@ -34,32 +35,6 @@ Waveform squared(const Waveform& w) {
   Waveform s = w;
   for (double& v : s.values) v *= v;
   return s;
-}
-
-// The series rows of [begin, end] as the waveform of one StepRecord member.
-template <class T>
-Waveform series_wave(const CsvTable& series, T contract::StepRecord::*member, double begin, double end) {
-  const auto& t = contract::column(series, &contract::StepRecord::t);
-  const auto& v = contract::column(series, member);
-  Waveform w;
-  for (std::size_t r = 0; r < series.rows(); ++r) {
-    if (t[r] < begin - 1e-9 || t[r] > end + 1e-9) continue;
-    w.t.push_back(t[r]);
-    w.values.push_back(v[r]);
-  }
-  return w;
-}
-
-double trapezoid(const Waveform& w) {
-  double sum = 0;
-  for (std::size_t k = 1; k < w.t.size(); ++k) sum += 0.5 * (w.t[k] - w.t[k - 1]) * (w.values[k] + w.values[k - 1]);
-  return sum;
-}
-
-double max_of(const Waveform& w) {
-  double m = -std::numeric_limits<double>::infinity();
-  for (double v : w.values) m = std::max(m, v);
-  return m;
 }
 
 // A call of the indices library that may reject its inputs (e.g. a non-positive gradient in

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <string>
 #include <tuple>
@@ -12,6 +13,7 @@
 #include "engine/common/errors.hpp"
 #include "indices/ejection.hpp"
 #include "study/json_io.hpp"
+#include "study/series_wave.hpp"
 #include "study/to_engine.hpp"
 
 namespace study {
@@ -64,25 +66,12 @@ struct Waves {
   indices::Waveform Q, P_visc, pressure_power, F_x, M, stabilisation;  // pressure_power: p_in Q; stabilisation: D_pstab + D_supg
 };
 
-template <class Row, class Get>
-indices::Waveform wave(const std::vector<Row>& rows, double begin, double end, Get get) {
-  indices::Waveform w;
-  for (const Row& row : rows) {
-    const double t = row.t;
-    if (t < begin - 1e-9 || t > end + 1e-9) continue;
-    w.t.push_back(t);
-    w.values.push_back(get(row));
-  }
-  return w;
+// a(t) op b(t), sample by sample (two waveforms of one table: the same steps).
+template <class Op>
+indices::Waveform combined(indices::Waveform a, const indices::Waveform& b, Op op) {
+  for (std::size_t k = 0; k < a.values.size(); ++k) a.values[k] = op(a.values[k], b.values[k]);
+  return a;
 }
-
-double integral(const indices::Waveform& w) {
-  double sum = 0;
-  for (std::size_t k = 1; k < w.t.size(); ++k) sum += 0.5 * (w.t[k] - w.t[k - 1]) * (w.values[k] + w.values[k - 1]);
-  return sum;
-}
-
-double largest(const indices::Waveform& w) { return *std::max_element(w.values.begin(), w.values.end()); }
 
 // The window's quantities compared: volumes, energies [erg/cm], mean and largest loads. The
 // pressure's work ∫ p_in Q dt leaves out the kinetic energy the flow carries in (series.csv's P_in
@@ -90,36 +79,39 @@ double largest(const indices::Waveform& w) { return *std::max_element(w.values.b
 std::vector<std::pair<std::string, double>> window_quantities(const Waves& w) {
   const double span = w.Q.t.back() - w.Q.t.front();
   const indices::Ejection forward = indices::find_ejection(w.Q);
-  return {{"Q_max", largest(w.Q)},
+  return {{"Q_max", max_of(w.Q)},
           {"forward_volume", forward.empty() ? 0.0 : indices::ejection_integral(w.Q, forward)},
-          {"net_volume", integral(w.Q)},
-          {"pressure_work", integral(w.pressure_power)},
-          {"dissipation", integral(w.P_visc)},
-          {"F_x_mean", integral(w.F_x) / span},
-          {"F_x_max", largest(w.F_x)},
-          {"M_mean", integral(w.M) / span},
-          {"M_max", largest(w.M)}};
+          {"net_volume", trapezoid(w.Q)},
+          {"pressure_work", trapezoid(w.pressure_power)},
+          {"dissipation", trapezoid(w.P_visc)},
+          {"F_x_mean", trapezoid(w.F_x) / span},
+          {"F_x_max", max_of(w.F_x)},
+          {"M_mean", trapezoid(w.M) / span},
+          {"M_max", max_of(w.M)}};
 }
 
-// Both solutions over [begin, end]: their quantities, the gaps, and the embedded interval for the
-// flow's dissipation, [∫ P_visc, ∫ (P_visc + D_pstab + D_supg)] (dissipation_cycle and
-// dissipation_with_stabilisation_cycle of indices.json over the last cycle): does the body-fitted
-// dissipation lie in it?
-json compare_window(const std::vector<BodyFittedLoads>& reference_rows, const std::vector<contract::StepRecord>& steps,
-                    double begin, double end) {
+// Both solutions over [begin, end] (reference_series.csv and series.csv): their quantities, the
+// gaps, and the embedded interval for the flow's dissipation, [∫ P_visc, ∫ (P_visc + D_pstab +
+// D_supg)] (dissipation_cycle and dissipation_with_stabilisation_cycle of indices.json over the
+// last cycle): does the body-fitted dissipation lie in it?
+json compare_window(const contract::CsvTable& reference_series, const contract::CsvTable& series, double begin,
+                    double end) {
   using S = contract::StepRecord;
+  using R = contract::ReferenceRecord;
+  const auto ref_wave = [&](auto member) { return series_wave(reference_series, member, begin, end); };
+  const auto emb_wave = [&](auto member) { return series_wave(series, member, begin, end); };
   Waves ref, emb;
-  ref.Q = wave(reference_rows, begin, end, [](const BodyFittedLoads& l) { return l.Q; });
-  ref.P_visc = wave(reference_rows, begin, end, [](const BodyFittedLoads& l) { return l.P_visc; });
-  ref.pressure_power = wave(reference_rows, begin, end, [](const BodyFittedLoads& l) { return l.P_in; });  // p_in Q
-  ref.F_x = wave(reference_rows, begin, end, [](const BodyFittedLoads& l) { return l.F_x; });
-  ref.M = wave(reference_rows, begin, end, [](const BodyFittedLoads& l) { return l.M; });
-  emb.Q = wave(steps, begin, end, [](const S& s) { return s.Q_in; });
-  emb.P_visc = wave(steps, begin, end, [](const S& s) { return s.P_visc; });
-  emb.pressure_power = wave(steps, begin, end, [](const S& s) { return s.p_in * s.Q_in; });
-  emb.F_x = wave(steps, begin, end, [](const S& s) { return s.F_x; });
-  emb.M = wave(steps, begin, end, [](const S& s) { return s.moment; });
-  emb.stabilisation = wave(steps, begin, end, [](const S& s) { return s.D_pstab + s.D_supg; });
+  ref.Q = ref_wave(&R::Q);
+  ref.P_visc = ref_wave(&R::P_visc);
+  ref.pressure_power = ref_wave(&R::P_in);  // p_in Q
+  ref.F_x = ref_wave(&R::F_x);
+  ref.M = ref_wave(&R::M);
+  emb.Q = emb_wave(&S::Q_in);
+  emb.P_visc = emb_wave(&S::P_visc);
+  emb.pressure_power = combined(emb_wave(&S::p_in), emb.Q, std::multiplies<>());
+  emb.F_x = emb_wave(&S::F_x);
+  emb.M = emb_wave(&S::moment);
+  emb.stabilisation = combined(emb_wave(&S::D_pstab), emb_wave(&S::D_supg), std::plus<>());
   if (ref.Q.t.size() < 2 || emb.Q.t.size() < 2)
     throw std::runtime_error("reference.body_fitted: fewer than two steps in [" + std::to_string(begin) + ", " +
                              std::to_string(end) + "] s");
@@ -144,7 +136,7 @@ json compare_window(const std::vector<BodyFittedLoads>& reference_rows, const st
     const bool cancels = s != scale.end() && std::abs(value) < 1e-3 * s->second;
     gap[name] = cancels ? json(nullptr) : gap_of(emb_values[k].second, value);
   }
-  const double lower = embedded["dissipation"], upper = lower + integral(emb.stabilisation);
+  const double lower = embedded["dissipation"], upper = lower + trapezoid(emb.stabilisation);
   const double truth = reference["dissipation"];
   // begin: the window's first step (series.csv has no row at t = 0)
   return json{{"begin", emb.Q.t.front()},
@@ -157,25 +149,8 @@ json compare_window(const std::vector<BodyFittedLoads>& reference_rows, const st
 }
 
 void write_transient(const fs::path& folder, const CaseConfig& config, const contract::CsvTable& series) {
-  using S = contract::StepRecord;
-  std::vector<contract::StepRecord> steps;
-  {
-    const auto& t = contract::column(series, &S::t);
-    const auto& p = contract::column(series, &S::p_in);
-    const auto& q = contract::column(series, &S::Q_in);
-    const auto& pv = contract::column(series, &S::P_visc);
-    const auto& fx = contract::column(series, &S::F_x);
-    const auto& m = contract::column(series, &S::moment);
-    const auto& ps = contract::column(series, &S::D_pstab);
-    const auto& su = contract::column(series, &S::D_supg);
-    for (std::size_t k = 0; k < series.rows(); ++k) {
-      contract::StepRecord s;
-      s.t = t[k], s.p_in = p[k], s.Q_in = q[k], s.P_visc = pv[k], s.F_x = fx[k], s.moment = m[k];
-      s.D_pstab = ps[k], s.D_supg = su[k];
-      steps.push_back(s);
-    }
-  }
-  const double t_end = steps.back().t, begin = t_end - inlet_period(config);
+  const double t_end = contract::column(series, &contract::StepRecord::t).back();
+  const double begin = t_end - inlet_period(config);
   BodyFittedResult r;
   try {
     r = engine::bodyfitted::solve_body_fitted_fixed_leaflet(to_body_fitted_case(config, t_end));
@@ -190,6 +165,8 @@ void write_transient(const fs::path& folder, const CaseConfig& config, const con
   for (const BodyFittedLoads& l : r.history)
     csv.append(contract::row_of(contract::ReferenceRecord{l.t, l.Q, l.P_visc, l.P_in, l.F_x, l.F_y, l.M}));
   csv.commit();
+  // Read back: the comparison integrates the file as written (the CSV's numbers read back exactly).
+  const contract::CsvTable reference_series = contract::read_csv(folder / "reference_series.csv");
 
   json out = head(config, r, "transient");
   out["dt"] = config.time.dt;
@@ -204,13 +181,13 @@ void write_transient(const fs::path& folder, const CaseConfig& config, const con
                        " cm is coarser than 0.0221 cm (1/(32 sqrt 2)), the coarsest size at which a transient "
                        "reference was measured converged (the paper's pulse, forward phase)");
   out["warnings"] = warnings;
-  out["last_cycle"] = compare_window(r.history, steps, begin, t_end);
+  out["last_cycle"] = compare_window(reference_series, series, begin, t_end);
   // The pulse's driving phase [cycle start, + t2] (p_in = p0, then its ramp down): measured over
   // the first cycle from rest, the body-fitted ladder converges there and not once the flow
   // reverses (docs/validation.md, "The fixed leaflet under the pulse"); in a later cycle the phase
   // starts from the reversed flow's state, where no convergence was measured.
   if (config.inlet.kind == InletKind::paper_pulse)
-    out["forward_phase"] = compare_window(r.history, steps, begin, begin + config.inlet.t2);
+    out["forward_phase"] = compare_window(reference_series, series, begin, begin + config.inlet.t2);
   write_json_atomically(folder / "reference.json", out);
 }
 

@@ -29,6 +29,33 @@ json fixed_leaflet_protocol() {
   return json::parse(in);
 }
 
+// The protocol error of a protocol the reader refuses ("" when it reads it).
+std::string refusal(const json& protocol) {
+  try {
+    study::parse_protocol(protocol, "t");
+  } catch (const study::ProtocolError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The study run on `protocol` in a fresh scratch folder <tmp>/<tag> (one worker, no report).
+struct StudyRun {
+  fs::path dir;
+  std::string command;
+  int status = -1;
+};
+StudyRun run_study(const json& protocol, const std::string& tag) {
+  StudyRun run{fs::temp_directory_path() / tag, "", -1};
+  fs::remove_all(run.dir);
+  fs::create_directories(run.dir);
+  std::ofstream(run.dir / "p.json") << protocol.dump(2);
+  run.command = std::string(AVS_STUDY_EXE) + " " + (run.dir / "p.json").string() + " -o " + (run.dir / "out").string() +
+                " -j 1 -q --no-report > " + (run.dir / "log.txt").string() + " 2>&1";
+  run.status = std::system(run.command.c_str());
+  return run;
+}
+
 TEST(ReferenceHook, MapsTheCaseAndRefusesSinusOrFlowDrivenCases) {
   json p = fixed_leaflet_protocol();
   p["base"]["reference"] = {{"body_fitted", true}, {"h", 0.0625}};
@@ -48,12 +75,7 @@ TEST(ReferenceHook, MapsTheCaseAndRefusesSinusOrFlowDrivenCases) {
   EXPECT_FALSE(b.convection);
 
   p["base"]["geometry"]["sinus"] = true;
-  std::string message;
-  try {
-    study::parse_protocol(p, "t");
-  } catch (const study::ProtocolError& e) {
-    message = e.what();
-  }
+  const std::string message = refusal(p);
   EXPECT_NE(message.find("reference.body_fitted"), std::string::npos) << message;
 
   // A transient case driven by a prescribed flow has no pressure for the reference to apply; a
@@ -63,13 +85,8 @@ TEST(ReferenceHook, MapsTheCaseAndRefusesSinusOrFlowDrivenCases) {
     transient["base"]["reference"] = {{"body_fitted", true}};
     transient["base"]["time"] = {{"mode", "transient"}, {"dt", 0.002}, {"cycles", 1}, {"t_end", 0.8}};
     transient["base"]["inlet"] = inlet;
-    message.clear();
-    try {
-      study::parse_protocol(transient, "t");
-    } catch (const study::ProtocolError& e) {
-      message = e.what();
-    }
-    EXPECT_NE(message.find("reference.body_fitted"), std::string::npos) << inlet.dump() << ": " << message;
+    const std::string refused = refusal(transient);
+    EXPECT_NE(refused.find("reference.body_fitted"), std::string::npos) << inlet.dump() << ": " << refused;
   }
   // The pulse is served, and mapped with the run's end; without it the mapping refuses.
   json pulse = fixed_leaflet_protocol();
@@ -89,9 +106,6 @@ TEST(ReferenceHook, MapsTheCaseAndRefusesSinusOrFlowDrivenCases) {
 }
 
 TEST(ReferenceHook, StudyWritesReferenceJson) {
-  const fs::path dir = fs::temp_directory_path() / "avs_reference_hook";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
   json p = fixed_leaflet_protocol();
   p["name"] = "reference_hook";
   p["base"]["mesh"]["h"] = 0.0625;
@@ -101,11 +115,9 @@ TEST(ReferenceHook, StudyWritesReferenceJson) {
   p["base"]["surface"] = {{"pressure_jump", "none"}};
   p["sweep"]["parameters"]["valve.fixed_deg"] = json::array({45});
   p.erase("checks");
-  std::ofstream(dir / "p.json") << p.dump(2);
-  const std::string command = std::string(AVS_STUDY_EXE) + " " + (dir / "p.json").string() + " -o " +
-                              (dir / "out").string() + " -j 1 -q --no-report > " + (dir / "log.txt").string() + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  std::ifstream in(dir / "out" / "stokes_fixed_deg_45" / "reference.json");
+  const StudyRun run = run_study(p, "avs_reference_hook");
+  ASSERT_EQ(run.status, 0) << run.command;
+  std::ifstream in(run.dir / "out" / "stokes_fixed_deg_45" / "reference.json");
   ASSERT_TRUE(in.good());
   const json r = json::parse(in);
   for (const char* q : {"Q", "P_visc", "F_x", "F_y", "M"}) {
@@ -116,7 +128,7 @@ TEST(ReferenceHook, StudyWritesReferenceJson) {
   EXPECT_NEAR(r["body_fitted"]["Q"].get<double>(), 448.29, 0.01);
   EXPECT_NEAR(r["gap"]["Q"].get<double>(), 0.020, 0.002);
   EXPECT_GT(r["body_fitted"]["M"].get<double>(), 0);
-  fs::remove_all(dir);
+  fs::remove_all(run.dir);
 }
 
 // A transient fixed-leaflet case under a (short, weak) paper pulse, two cycles at h = 1/8 both
@@ -127,9 +139,6 @@ TEST(ReferenceHook, StudyWritesReferenceJson) {
 // gaps their relative differences. Tolerances: 1e-12 relative where the same numbers are summed in
 // another order, 1e-9 for indices.json's own trapezoid over the same rows.
 TEST(ReferenceHook, StudyWritesTheTransientReferenceAndItsSeries) {
-  const fs::path dir = fs::temp_directory_path() / "avs_reference_hook_transient";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
   json p = fixed_leaflet_protocol();
   p["name"] = "reference_hook_transient";
   p.erase("sweep");
@@ -141,11 +150,9 @@ TEST(ReferenceHook, StudyWritesTheTransientReferenceAndItsSeries) {
   p["base"]["time"] = {{"mode", "transient"}, {"dt", 0.002}, {"cycles", 2}};
   p["base"]["reference"] = {{"body_fitted", true}, {"h", 0.125}};
   p["cases"] = json::array({{{"name", "fixed45"}, {"grade", 1}}});
-  std::ofstream(dir / "p.json") << p.dump(2);
-  const std::string command = std::string(AVS_STUDY_EXE) + " " + (dir / "p.json").string() + " -o " +
-                              (dir / "out").string() + " -j 1 -q --no-report > " + (dir / "log.txt").string() + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  const fs::path folder = dir / "out" / "fixed45";
+  const StudyRun run = run_study(p, "avs_reference_hook_transient");
+  ASSERT_EQ(run.status, 0) << run.command;
+  const fs::path folder = run.dir / "out" / "fixed45";
   const json r = json::parse(std::ifstream(folder / "reference.json"));
   const json indices = json::parse(std::ifstream(folder / "indices.json"));
   EXPECT_EQ(r["mode"], "transient");
@@ -219,7 +226,7 @@ TEST(ReferenceHook, StudyWritesTheTransientReferenceAndItsSeries) {
   EXPECT_LE(forward["pressure_work"].get<double>(), 50.0 * forward["net_volume"].get<double>() * (1 + 1e-12));
   EXPECT_GT(cycle["body_fitted"]["forward_volume"].get<double>(), 0);
   EXPECT_GT(cycle["body_fitted"]["M_max"].get<double>(), 0);
-  fs::remove_all(dir);
+  fs::remove_all(run.dir);
 }
 
 }  // namespace
