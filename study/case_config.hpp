@@ -165,8 +165,9 @@ struct UncertaintyConfig {
   bool operator==(const UncertaintyConfig&) const = default;
 };
 
-// The body-fitted reference (engine/bodyfitted/): a steady fixed-leaflet case solved also on a
-// slit mesh with P2/P1, the gaps written to reference.json (docs/results.md).
+// The body-fitted reference (engine/bodyfitted/): a fixed-leaflet case (steady, or transient under
+// the paper's pulse) solved also on a slit mesh with P2/P1, the gaps written to reference.json
+// (docs/results.md).
 struct ReferenceConfig {
   bool body_fitted{};
   double h{};  // body-fitted size along the leaflet [cm] (2h far away, graded to the tip)

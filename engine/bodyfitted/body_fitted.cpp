@@ -49,8 +49,9 @@ void set_inlet_pressure(TaylorHood& th, double p_in) {
     if (bc.tag == th.mesh().tag("inlet")) bc.pressure = p_in;
 }
 
-BodyFittedLoads loads_of(const TaylorHood& th, const Eigen::VectorXd& u, const Eigen::VectorXd& old,
-                         const std::vector<int>& leaflet_nodes, const BodyFittedCase& c, double t) {
+// The loads of the state u the last solve returned (its residual R(u) is the solve's).
+BodyFittedLoads loads_of(const TaylorHood& th, const Eigen::VectorXd& u, const std::vector<int>& leaflet_nodes,
+                         const BodyFittedCase& c, double t) {
   const SlitMesh& m = th.mesh();
   BodyFittedLoads l;
   l.t = t;
@@ -63,7 +64,7 @@ BodyFittedLoads loads_of(const TaylorHood& th, const Eigen::VectorXd& u, const E
     if (c.outlet_backflow) l.D_backflow = th.backflow_dissipation(u, m.tag("outlet"));
   }
   if (!c.mesh.leaflet) return l;
-  const Eigen::VectorXd r = th.residual(u, old);
+  const Eigen::VectorXd& r = th.residual_at_solution();
   const Vec2 f = th.reaction_force(r, leaflet_nodes);
   l.F_x = f.x();
   l.F_y = f.y();
@@ -135,10 +136,11 @@ BodyFittedResult solve_body_fitted_fixed_leaflet(const BodyFittedCase& c) {
         res.newton_residual = rep.residual;
       }
     }
-    res.loads = loads_of(th, u, none, leaflet_nodes, c, 0.0);
+    res.loads = loads_of(th, u, leaflet_nodes, c, 0.0);
   } else {
     th.problem().convection =
         c.convection ? (c.semi_implicit ? Convection::lagged : Convection::newton) : Convection::none;
+    th.set_factorisation_reuse(c.reuse);
     const long steps = std::lround(c.t_end / c.dt);
     Eigen::VectorXd old = u, before_old = u;  // u^n, u^{n-1}
     Eigen::VectorXd history;                 // what the time term subtracts: u^n, or (4 u^n - u^{n-1})/3
@@ -160,13 +162,14 @@ BodyFittedResult solve_body_fitted_fixed_leaflet(const BodyFittedCase& c) {
       double umax = 0;
       for (int i = 0; i < mesh.num_nodes(); ++i) umax = std::max(umax, std::hypot(u[2 * i], u[2 * i + 1]));
       if (!std::isfinite(umax) || umax > 1e4) throw Divergence(t, n, "body-fitted max |u| = " + std::to_string(umax));
-      res.history.push_back(loads_of(th, u, history, leaflet_nodes, c, t));
+      res.history.push_back(loads_of(th, u, leaflet_nodes, c, t));
       before_old = old;
       old = u;
     }
     res.loads = res.history.back();
   }
   res.seconds_solve = seconds_since(t0);
+  res.linear = th.counts();
   return res;
 }
 

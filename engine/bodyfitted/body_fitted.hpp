@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/bodyfitted/slit_mesh.hpp"
+#include "engine/bodyfitted/taylor_hood.hpp"
 #include "engine/common/time_scheme.hpp"
 
 namespace engine::bodyfitted {
@@ -35,6 +36,11 @@ struct BodyFittedCase {
   double dt = 1e-3;
   TimeScheme time_scheme = TimeScheme::euler;
   bool semi_implicit = true;
+  // Unsteady: the Newton updates by GMRES on the LU of an earlier step, refactorised by cost
+  // (TaylorHood's FactorisationReuse; factorisation_cost 0: a fresh LU every solve, as the steady
+  // solves always do). 10: the fastest of 10, 20, 40 at h = 1/32 and 1/64, 0.70 and 0.66 of the
+  // fresh LU's step (bench/reference_step, docs/performance.md "The body-fitted reference's step").
+  FactorisationReuse reuse{.factorisation_cost = 10};
   double newton_tolerance = 1e-10;  // on the free residual, relative to the data's
   int newton_max_iterations = 25;
 };
@@ -66,6 +72,7 @@ struct BodyFittedResult {
   int newton_iterations = 0;  // steady: total; unsteady: max per step
   double newton_residual = 0;
   double seconds_mesh = 0, seconds_solve = 0;
+  LinearSolveCounts linear;  // the linear solves' counts and times
 };
 
 // Throws InvalidInput, MeshError, LinearSolverError, or Error (Newton not

@@ -12,7 +12,7 @@ using LongSparse = Eigen::SparseMatrix<double, Eigen::ColMajor, long>;
 
 class LongLu {
  public:
-  LongLu() = default;
+  LongLu();
   ~LongLu();
   LongLu(const LongLu&) = delete;
   LongLu& operator=(const LongLu&) = delete;
@@ -23,6 +23,11 @@ class LongLu {
   // against A
   // (|b - A x| <= 1e-13 |b| or 4 sweeps).
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  // z = A^{-1} r with the last factorisation alone (no refinement): the
+  // preconditioner of GMRES on a later matrix, against which refining would be
+  // wasted.
+  void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
+  bool factorised() const { return numeric_ != nullptr; }
 
  private:
   LongSparse a_;

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "engine/common/errors.hpp"
+#include "engine/common/stopwatch.hpp"
+#include "engine/fem/gmres.hpp"
 
 namespace engine::bodyfitted {
 
@@ -292,16 +294,29 @@ NewtonReport TaylorHood::solve(Eigen::VectorXd& u, const Eigen::VectorXd& old, i
     scale = free_norm(residual(zero, old));
   }
   if (!(scale > 0)) scale = 1;
+  // A linear problem (no Newton convection) converges in one exact step: its
+  // check needs the residual, not a second Jacobian.
+  const bool linear = problem_.convection != Convection::newton;
   for (int it = 0; it <= max_iterations; ++it) {
     LongSparse j;
-    Eigen::VectorXd r = residual(u, old, &j);
+    const auto assembly = Clock::now();
+    Eigen::VectorXd r = residual(u, old, linear && it > 0 ? nullptr : &j);
+    counts_.seconds_assemble += seconds_since(assembly);
     const double norm = free_norm(r);
     if (it == 0) rep.initial_residual = norm;
     rep.residual = norm;
     rep.iterations = it;
     if (!std::isfinite(norm)) throw Error("body-fitted Newton: the residual is not finite");
-    if (norm <= tolerance * scale) return rep;
+    if (norm <= tolerance * scale) {
+      residual_at_solution_ = std::move(r);
+      return rep;
+    }
     if (it == max_iterations) break;
+    if (j.rows() == 0) {  // a linear problem's check failed (round-off): iterate with its Jacobian
+      const auto again = Clock::now();
+      r = residual(u, old, &j);
+      counts_.seconds_assemble += seconds_since(again);
+    }
     // Dirichlet rows -> identity (u already holds the values: zero update
     // there).
     for (int col = 0; col < j.outerSize(); ++col)
@@ -312,11 +327,44 @@ NewtonReport TaylorHood::solve(Eigen::VectorXd& u, const Eigen::VectorXd& old, i
         r[i] = 0;
         if (j.coeff(i, i) != 1.0) j.coeffRef(i, i) = 1.0;
       }
-    lu_.factorise(j);
-    u -= lu_.solve(r);
+    u -= solve_linear(j, r);
   }
   throw Error("body-fitted Newton did not converge in " + std::to_string(max_iterations) + " iterations (residual " +
               std::to_string(rep.residual / scale) + " of the data)");
+}
+
+Eigen::VectorXd TaylorHood::solve_linear(const LongSparse& j, const Eigen::VectorXd& r) {
+  ++counts_.solves;
+  auto direct = [&] {
+    const auto f = Clock::now();
+    lu_.factorise(j);
+    counts_.seconds_factorise += seconds_since(f);
+    ++counts_.factorisations;
+    lu_age_ = 1;
+    lu_iterations_ = 0;
+    refactorise_ = false;
+    const auto s = Clock::now();
+    Eigen::VectorXd x = lu_.solve(r);
+    counts_.seconds_solve += seconds_since(s);
+    return x;
+  };
+  if (!(reuse_.factorisation_cost > 0) || refactorise_ || !lu_.factorised() || lu_age_ >= reuse_.max_age)
+    return direct();
+  const auto s = Clock::now();
+  Eigen::VectorXd x;
+  const KrylovResult k = gmres([&j](const Eigen::VectorXd& v, Eigen::VectorXd& y) { y.noalias() = j * v; }, r, x,
+                               [this](const Eigen::VectorXd& v, Eigen::VectorXd& z) { lu_.apply(v, z); },
+                               reuse_.tolerance, reuse_.max_iterations);
+  counts_.seconds_solve += seconds_since(s);
+  counts_.gmres_iterations += k.iterations;
+  if (!k.converged) {
+    ++counts_.fallbacks;
+    return direct();
+  }
+  ++lu_age_;
+  lu_iterations_ += k.iterations;
+  if (static_cast<double>(k.iterations) * lu_age_ >= reuse_.factorisation_cost + lu_iterations_) refactorise_ = true;
+  return x;
 }
 
 double TaylorHood::viscous_dissipation(const Eigen::VectorXd& u) const {

@@ -59,6 +59,27 @@ struct NewtonReport {
   double initial_residual = 0;
 };
 
+// How the Newton updates are solved. factorisation_cost 0: a fresh LU of every
+// Jacobian. Else GMRES (to `tolerance` relative) preconditioned by the LU of an
+// earlier Jacobian, refactorised by cost, the engine's rule (docs/numerics.md,
+// "Refactorisation by cost"): after a solve whose GMRES iterations k times the
+// solves on the LU a reach factorisation_cost plus those solves' iterations
+// (the mean cost per solve would rise from then on), the next one factorises;
+// at most max_age solves on one LU; a GMRES that does not converge in
+// max_iterations falls back to a fresh LU.
+struct FactorisationReuse {
+  double factorisation_cost = 0;  // a factorisation's price in GMRES iterations
+  int max_age = 100;
+  int max_iterations = 80;
+  double tolerance = 1e-12;
+};
+
+// What the linear solves did (cumulative over the TaylorHood's life).
+struct LinearSolveCounts {
+  long solves = 0, factorisations = 0, gmres_iterations = 0, fallbacks = 0;
+  double seconds_factorise = 0, seconds_solve = 0, seconds_assemble = 0;
+};
+
 class TaylorHood {
  public:
   TaylorHood(const SlitMesh& mesh, TaylorHoodProblem problem);
@@ -81,7 +102,12 @@ class TaylorHood {
   // errors: LinearSolverError, or Error when it does not converge within
   // max_iterations.
   NewtonReport solve(Eigen::VectorXd& u, const Eigen::VectorXd& old, int max_iterations = 25, double tolerance = 1e-10);
+  // R(u) at the state the last solve returned (every dof): its reaction loads without assembling
+  // it again.
+  const Eigen::VectorXd& residual_at_solution() const { return residual_at_solution_; }
   const std::vector<char>& dirichlet() const { return dirichlet_; }
+  void set_factorisation_reuse(const FactorisationReuse& rule) { reuse_ = rule; }
+  const LinearSolveCounts& counts() const { return counts_; }
 
   // Quantities of a state.
   double viscous_dissipation(const Eigen::VectorXd& u) const;  // int 2 eta D:D (or eta |grad u|^2)
@@ -113,7 +139,15 @@ class TaylorHood {
   TaylorHoodProblem problem_;
   std::vector<char> dirichlet_;  // per dof
   std::vector<int> condition_of_tag_;
+  // dU = J^{-1} r by the reuse rule.
+  Eigen::VectorXd solve_linear(const LongSparse& j, const Eigen::VectorXd& r);
   LongLu lu_;
+  FactorisationReuse reuse_;
+  LinearSolveCounts counts_;
+  Eigen::VectorXd residual_at_solution_;
+  int lu_age_ = 0;           // solves on the current LU (its own direct one included)
+  long lu_iterations_ = 0;   // their GMRES iterations
+  bool refactorise_ = true;  // the next solve factorises
 };
 
 // P2 basis on a triangle at barycentric (l0, l1, l2), node order of SlitMesh.

@@ -14,14 +14,9 @@ namespace engine {
 
 static_assert(UMFPACK_CONTROL == 20, "control_ is sized for UMFPACK_CONTROL");
 
-namespace {
-
-// UMFPACK allocates its numeric workspace (tens to hundreds of MB) at every factorisation and
-// frees it after. glibc serves blocks that large with fresh mmap pages and unmaps them on free, so
-// each factorisation paid the kernel's page faults and zeroing: a fresh fluid LU took 101 ms at
-// h = 1/32 and 475 ms at 1/64, 35 and 196 ms with the blocks kept on the heap (docs/performance.md,
-// "The allocator"). No mmap for large blocks, and a trim threshold above the workspace, keep them
-// there for the next factorisation. Process-wide: a worker runs one case.
+// A fresh fluid LU took 101 ms at h = 1/32 and 475 ms at 1/64 with glibc's mmap for large
+// blocks, 35 and 196 ms with them kept on the heap: no mmap for large blocks, and a trim threshold
+// above the workspace.
 void keep_large_blocks_on_the_heap() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -29,8 +24,6 @@ void keep_large_blocks_on_the_heap() {
     mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
   });
 }
-
-}  // namespace
 
 UmfpackLu::UmfpackLu() {
   keep_large_blocks_on_the_heap();

@@ -395,3 +395,47 @@ TEST(BodyFitted, TheTimeSchemesConvergeAtTheirOrders) {
 }
 
 }  // namespace
+
+// The unsteady solves on an aged LU (FactorisationReuse): GMRES to 1e-12 on the LU of an earlier
+// step's Jacobian gives the fresh-LU run's loads within 1e-9 of their scale (measured at h = 1/32
+// in bench/reference_step: at most 1.5e-12), with fewer factorisations than steps; a GMRES
+// allowed too few iterations falls back to a fresh LU and still gives them. Tolerance 1e-9: the
+// GMRES residual 1e-12 relative, amplified by the step's conditioning and accumulated over 40 steps.
+TEST(BodyFitted, AnAgedFactorisationGivesTheFreshOnesLoads) {
+  auto run = [](double cost, int max_iterations) {
+    BodyFittedCase c;
+    c.mesh = leaflet_mesh(45.0, 1.0 / 8);
+    c.convection = true;
+    c.inlet_pressure_t = [](double t) { return 500.0 * std::sin(2.0 * std::numbers::pi * t / 0.16); };
+    c.t_end = 0.08;
+    c.dt = 2e-3;
+    c.time_scheme = engine::TimeScheme::bdf2;
+    c.reuse.factorisation_cost = cost;
+    c.reuse.max_iterations = max_iterations;
+    return solve_body_fitted_fixed_leaflet(c);
+  };
+  const BodyFittedResult fresh = run(0, 80), aged = run(30, 80), starved = run(30, 2);
+  EXPECT_EQ(fresh.linear.factorisations, 40);
+  EXPECT_EQ(fresh.linear.gmres_iterations, 0);
+  EXPECT_LT(aged.linear.factorisations, 20);
+  EXPECT_GT(aged.linear.gmres_iterations, 0);
+  EXPECT_EQ(aged.linear.fallbacks, 0);
+  EXPECT_GT(starved.linear.fallbacks, 0);
+  for (const BodyFittedResult* r : {&aged, &starved}) {
+    ASSERT_EQ(r->history.size(), fresh.history.size());
+    double q = 0, m = 0, p = 0, fx = 0;
+    for (const BodyFittedLoads& l : fresh.history)
+      q = std::max(q, std::abs(l.Q)), m = std::max(m, std::abs(l.M)), p = std::max(p, l.P_visc),
+      fx = std::max(fx, std::abs(l.F_x));
+    for (std::size_t k = 0; k < fresh.history.size(); ++k) {
+      EXPECT_NEAR(r->history[k].Q, fresh.history[k].Q, 1e-9 * q) << k;
+      EXPECT_NEAR(r->history[k].M, fresh.history[k].M, 1e-9 * m) << k;
+      EXPECT_NEAR(r->history[k].F_x, fresh.history[k].F_x, 1e-9 * fx) << k;
+      EXPECT_NEAR(r->history[k].P_visc, fresh.history[k].P_visc, 1e-9 * p) << k;
+    }
+  }
+  std::printf("40 steps at h 1/8: fresh %ld factorisations; aged %ld (%ld GMRES iterations); starved %ld, %ld "
+              "fallbacks\n",
+              fresh.linear.factorisations, aged.linear.factorisations, aged.linear.gmres_iterations,
+              starved.linear.factorisations, starved.linear.fallbacks);
+}

@@ -195,6 +195,38 @@ TEST(ShippedProtocol, RoundTripOfEveryCase) {
   EXPECT_EQ(n, 11 + 4 + 4 + 3 + 1 + 6 + 2 * 72 + 12 + 12 + 18 + 16 + 4 + 4 + 4 + 2 * 3 * 4);
 }
 
+// Every protocol shipped in protocols/ reads and round-trips, the listed ones above and any other
+// (a new protocol cannot land unread).
+TEST(ShippedProtocol, EveryFileReadsAndRoundTrips) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kProtocols)) {
+    if (entry.path().extension() != ".json") continue;
+    ++files;
+    const auto p = study::read_protocol(entry.path());
+    EXPECT_FALSE(p.cases.empty()) << entry.path();
+    for (const auto& c : p.cases)
+      EXPECT_TRUE(study::config_from_json(json::parse(c.resolved.dump()), "x") == c.config)
+          << entry.path() << " " << c.name;
+  }
+  EXPECT_GE(files, 20);
+}
+
+TEST(ShippedProtocol, FixedLeafletPulseAngles) {
+  const auto p = study::read_protocol(kProtocols / "fixed_leaflet_pulse_angles.json");
+  ASSERT_EQ(p.cases.size(), 6u);
+  int references = 0;
+  for (const auto& c : p.cases) {
+    EXPECT_EQ(c.config.valve.mode, study::ValveMode::fixed);
+    EXPECT_TRUE(c.config.valve.fixed_deg == 10 || c.config.valve.fixed_deg == 20) << c.name;
+    if (c.config.reference.body_fitted) {
+      ++references;
+      EXPECT_DOUBLE_EQ(c.config.mesh.h, 1.0 / 32);
+      EXPECT_DOUBLE_EQ(c.config.reference.h, 1.0 / 64);
+    }
+  }
+  EXPECT_EQ(references, 2);
+}
+
 // ---- resolution, merge, sweep ------------------------------------------------------------------
 
 TEST(Resolve, EveryKeyPresent) {
