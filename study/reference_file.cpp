@@ -173,13 +173,19 @@ void write_transient(const fs::path& folder, const CaseConfig& config, const con
   // Measured under the paper's pulse at p0 = 500 (docs/validation.md, "The fixed leaflet under the
   // pulse"): at 1/32 the reference's dissipation in the ramp down is 76 % off its finer levels',
   // at 1/16 it diverges at the inlet; 1/(32 sqrt 2) and 1/64 agree to 1.3e-4 over the forward
-  // phase. A coarser reference is allowed (a weaker pulse may not need it) but flagged.
-  constexpr double kConvergedTransientH = 0.0221;
+  // phase; over the whole cycle (once the flow reverses) 1/64 bursts, 1/(64 sqrt 2) and 1/128 agree
+  // to 1e-3. A coarser reference is allowed (a weaker pulse may not need it) but flagged.
+  constexpr double kConvergedForwardH = 0.0221, kConvergedCycleH = 0.01105;
   json warnings = json::array();
-  if (config.reference.h > kConvergedTransientH)
+  if (config.reference.h > kConvergedForwardH)
     warnings.push_back("reference.h = " + std::to_string(config.reference.h) +
                        " cm is coarser than 0.0221 cm (1/(32 sqrt 2)), the coarsest size at which a transient "
                        "reference was measured converged (the paper's pulse, forward phase)");
+  if (config.reference.h > kConvergedCycleH)
+    warnings.push_back("reference.h = " + std::to_string(config.reference.h) +
+                       " cm is coarser than 0.01105 cm (1/(64 sqrt 2)), the coarsest size at which a transient "
+                       "reference was measured converged over the whole cycle (the paper's pulse at 45 degrees: "
+                       "last_cycle is not a converged reference)");
   out["warnings"] = warnings;
   out["last_cycle"] = compare_window(reference_series, series, begin, t_end);
   // The pulse's driving phase [cycle start, + t2] (p_in = p0, then its ramp down): measured over

@@ -88,6 +88,12 @@ BodyFittedResult solve_body_fitted_fixed_leaflet(const BodyFittedCase& c) {
   if (!(c.eta > 0)) throw InvalidInput("bodyfitted.eta", std::to_string(c.eta), "must be positive");
   if (c.t_end > 0 && !(c.dt > 0 && c.dt <= c.t_end))
     throw InvalidInput("bodyfitted.dt", std::to_string(c.dt), "must be in (0, t_end]");
+  if (c.reuse.factorisation_cost > 0 && !(c.reuse.max_iterations >= 1 && c.reuse.max_age >= 1))
+    throw InvalidInput("bodyfitted.reuse", std::to_string(c.reuse.max_iterations) + ", " + std::to_string(c.reuse.max_age),
+                       "max_iterations and max_age must be >= 1");
+  if (c.reuse.factorisation_cost > 0 && !(c.reuse.tolerance > 0 && c.reuse.tolerance < 1e-6))
+    throw InvalidInput("bodyfitted.reuse.tolerance", std::to_string(c.reuse.tolerance),
+                       "must be in (0, 1e-6): the GMRES residual is the reference's error");
   if (c.continuation_steps < 1)
     throw InvalidInput("bodyfitted.continuation_steps", std::to_string(c.continuation_steps), "must be >= 1");
   BodyFittedResult res;

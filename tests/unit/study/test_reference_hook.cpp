@@ -212,7 +212,7 @@ TEST(ReferenceHook, StudyWritesTheTransientReferenceAndItsSeries) {
       if (t[k - 1] >= 0.08 - 1e-9) work += 0.5 * (t[k] - t[k - 1]) * (pin[k] * qin[k] + pin[k - 1] * qin[k - 1]);
     EXPECT_NEAR(cycle["embedded"]["pressure_work"].get<double>(), work, 1e-12 * std::abs(work) + 1e-12);
   }
-  EXPECT_EQ(r["warnings"].size(), 1u);  // reference.h = 1/8: coarser than any measured converged
+  EXPECT_EQ(r["warnings"].size(), 2u);  // reference.h = 1/8: coarser than any measured converged (both windows)
   for (const json* w : {&cycle, &r["forward_phase"]})
     for (const char* q : {"Q_max", "forward_volume", "net_volume", "pressure_work", "dissipation", "F_x_mean",
                           "F_x_max", "M_mean", "M_max"}) {
