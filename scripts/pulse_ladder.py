@@ -2,6 +2,7 @@
 """The body-fitted pulse ladder from the series test_bodyfitted_pulse_long writes (AVS_PULSE_CSV):
 the quantities of reference.json over the forward phase [0, 0.4], the reverse phase [0.4, 0.8]
 and the first cycle, per level, with the last change and the observed order at ratio sqrt 2.
+A study's reference_series.csv (reference.body_fitted) reads as one level.
 Levels run in separate processes (one per core) give the same series as one run of the ladder.
 With --embedded, the embedded cases (study case folders, their series.csv) against the finest
 level: the dissipation interval [P_visc, P_visc + D_pstab + D_supg] and the gaps.
@@ -18,9 +19,10 @@ WINDOWS = [("forward phase [0, 0.4]", 0.0, 0.4), ("reverse phase [0.4, 0.8]", 0.
 
 
 def read(path):
+    """The long test's CSV, or a study's reference_series.csv (its headers carry units)."""
     with open(path) as f:
         rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+    return {k.split(" [")[0]: [float(r[k]) for r in rows] for k in rows[0]}
 
 
 def trapezoid(t, v):
@@ -75,9 +77,15 @@ def embedded(case):
 GAPS = ["Q_max", "forward_volume", "net_volume", "pressure_work", "dissipation", "F_x_mean", "F_x_max", "M_mean", "M_max"]
 
 
+def covered(series_list):
+    """The windows every series spans (a run to t_end = 0.4 has the forward phase only)."""
+    last = min(s["t"][-1] for s in series_list)
+    return [w for w in WINDOWS if w[2] <= last + 1e-9]
+
+
 def compare(reference, cases):
     print("embedded against the finest level:")
-    for name, begin, end in WINDOWS:
+    for name, begin, end in covered([reference]):
         r = window(reference, begin, end)
         print(f"{name}: reference dissipation {r['dissipation']:.6g}")
         for case in cases:
@@ -96,7 +104,7 @@ def compare(reference, cases):
 def main(paths, cases):
     levels = [read(p) for p in paths]
     print("levels:", ", ".join(paths))
-    for name, begin, end in WINDOWS:
+    for name, begin, end in covered(levels):
         print(f"{name}:")
         values = [window(s, begin, end) for s in levels]
         for q in values[0]:

@@ -11,8 +11,9 @@
 // At h = 1/16 the reference diverges at the inlet at t = 0.26 (docs/validation.md, "The fixed
 // leaflet under the pulse"), hence the ladder from 1/32.
 //
-// Reproduce (about 20 minutes on the 2-core machine, one core; 100 before the aged LU of
-// 2026-12-25, docs/performance.md "The body-fitted reference's step"):
+// Reproduce (one core; the 1/64 level's cycle took 549 s with another job on the other core, the
+// 1/(32 sqrt 2) and 1/64 levels together 75 minutes before 2026-12-25's faster step, docs/performance.md
+// "The body-fitted reference's step"):
 //   OPENBLAS_NUM_THREADS=1 build/tests/test_bodyfitted_pulse_long
 // Other ladders (ratio √2 between levels, coarse to fine), angles and spans, for measurements:
 //   AVS_PULSE_LEVELS=64,90.5097,128 AVS_PULSE_THETA=45 AVS_PULSE_T_END=0.8 \
