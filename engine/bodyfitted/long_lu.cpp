@@ -53,18 +53,11 @@ void LongLu::factorise(const LongSparse& a) {
 }
 
 Eigen::VectorXd LongLu::solve(const Eigen::VectorXd& b) const {
-  if (!numeric_) throw LinearSolverError("UMFPACK (dl) solve before any factorisation");
-  double control[UMFPACK_CONTROL], info[UMFPACK_INFO];
-  umfpack_dl_defaults(control);
-  control[UMFPACK_IRSTEP] = 0;
   Eigen::VectorXd x = Eigen::VectorXd::Zero(b.size()), dx(b.size());
   Eigen::VectorXd r = b;
   const double bnorm = b.norm();
   for (int sweep = 0; sweep < 5; ++sweep) {
-    const long status = umfpack_dl_solve(UMFPACK_A, a_.outerIndexPtr(), a_.innerIndexPtr(), a_.valuePtr(), dx.data(),
-                                         r.data(), numeric_, control, info);
-    if (status != UMFPACK_OK)
-      throw LinearSolverError("UMFPACK (dl) solve failed (status " + std::to_string(status) + ")");
+    apply(r, dx);
     x += dx;
     r = b - a_ * x;
     if (r.norm() <= 1e-13 * bnorm) break;

@@ -13,8 +13,8 @@ namespace engine {
 // UMFPACK allocates its numeric workspace (tens to hundreds of MB) at every factorisation and
 // frees it after; glibc serves blocks that large with fresh mmap pages, so each factorisation
 // (and each large assembly buffer) paid the kernel's page faults and zeroing. This keeps large
-// blocks on the heap for the next use (docs/performance.md, "The allocator"). Process-wide, once:
-// a worker runs one case.
+// blocks on the heap for the next use (docs/performance.md, "One solve per moving step, and the
+// allocator"). Process-wide, once: a worker runs one case.
 void keep_large_blocks_on_the_heap();
 
 class UmfpackLu {
